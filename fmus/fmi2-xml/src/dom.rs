@@ -1,0 +1,123 @@
+//! A minimal element tree over quick-xml: names, attributes, children.
+
+use quick_xml::XmlVersion;
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::reader::Reader;
+
+/// One XML element.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Element {
+    /// The element's name.
+    pub name: String,
+    /// Attributes in document order.
+    pub attributes: Vec<(String, String)>,
+    /// Child elements in document order.
+    pub children: Vec<Element>,
+    /// 1-based line of the start tag.
+    pub line: usize,
+}
+
+impl Element {
+    /// An attribute's value.
+    pub fn attr(&self, name: &str) -> Option<&str> {
+        self.attributes
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// The first child named `name`.
+    pub fn child(&self, name: &str) -> Option<&Element> {
+        self.children.iter().find(|c| c.name == name)
+    }
+
+    /// All children named `name`.
+    pub fn children_named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
+        self.children.iter().filter(move |c| c.name == name)
+    }
+}
+
+fn line_of(text: &str, byte: usize) -> usize {
+    text.as_bytes()[..byte.min(text.len())]
+        .iter()
+        .filter(|b| **b == b'\n')
+        .count()
+        + 1
+}
+
+fn element(text: &str, e: &BytesStart<'_>, pos: usize) -> Result<Element, String> {
+    let name = e.name().into_inner().to_owned();
+    let mut attributes = Vec::new();
+    for a in e.attributes() {
+        let a = a.map_err(|err| format!("line {}: bad attribute in <{name}>: {err}", line_of(text, pos)))?;
+        let key = a.key.into_inner().to_owned();
+        let value = a
+            .normalized_value(XmlVersion::Implicit1_0)
+            .map_err(|err| format!("line {}: bad value of {name}/@{key}: {err}", line_of(text, pos)))?
+            .into_owned();
+        attributes.push((key, value));
+    }
+    Ok(Element {
+        name,
+        attributes,
+        children: Vec::new(),
+        line: line_of(text, pos),
+    })
+}
+
+/// Parses `text` into its root element.
+pub fn parse(text: &str) -> Result<Element, String> {
+    let mut reader = Reader::from_str(text);
+    let mut stack: Vec<Element> = Vec::new();
+    let mut root = None;
+    loop {
+        let pos = reader.buffer_position() as usize;
+        let event = reader
+            .read_event()
+            .map_err(|e| format!("line {}: XML error: {e}", line_of(text, pos)))?;
+        match event {
+            Event::Start(e) => stack.push(element(text, &e, pos)?),
+            Event::Empty(e) => {
+                let el = element(text, &e, pos)?;
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(el),
+                    None => root = Some(el),
+                }
+            }
+            Event::End(_) => {
+                let el = stack.pop().ok_or("unbalanced end tag")?;
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(el),
+                    None => root = Some(el),
+                }
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    if !stack.is_empty() {
+        return Err(format!("unclosed element <{}>", stack.last().map(|e| e.name.as_str()).unwrap_or("?")));
+    }
+    root.ok_or_else(|| "no root element".to_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tree_attributes_and_lines() {
+        let root = parse("<a x=\"1 &amp; 2\">\n  <b/>\n  <c><d y='z'/></c>\n</a>").unwrap();
+        assert_eq!(root.name, "a");
+        assert_eq!(root.attr("x"), Some("1 & 2"));
+        assert_eq!(root.children.len(), 2);
+        assert_eq!(root.child("b").unwrap().line, 2);
+        assert_eq!(root.child("c").unwrap().child("d").unwrap().attr("y"), Some("z"));
+    }
+
+    #[test]
+    fn malformed_is_an_error() {
+        assert!(parse("<a><b></a>").is_err());
+        assert!(parse("").is_err());
+    }
+}

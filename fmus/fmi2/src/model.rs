@@ -1,0 +1,72 @@
+//! What a model implements to become an FMU: a plain struct with a step
+//! function, no FFI.
+
+use std::path::PathBuf;
+
+use crate::description::ModelDescription;
+use crate::state_bytes::{StateError, StateReader, StateWriter};
+use crate::values::Values;
+
+/// What an instance knows of where it runs.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Environment {
+    /// The instance name given to `fmi2Instantiate`.
+    pub instance_name: String,
+    /// The resource location URI as given, if any.
+    pub resource_location: Option<String>,
+    /// The resources directory, where the URI was a `file:` URI.
+    pub resource_dir: Option<PathBuf>,
+}
+
+/// Why [`Model::configure`] is called.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// In Initialization mode, or on leaving it: start from the parameters'
+    /// initial conditions.
+    Initialization,
+    /// A tunable parameter changed between steps: keep the state.
+    Stepping,
+}
+
+/// Why a step did not complete.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The arguments are unacceptable (e.g. a step size the model cannot take);
+    /// nothing changed and the master may retry: `fmi2Error`, state kept.
+    Rejected(String),
+    /// The model cannot continue (e.g. its state is no longer finite): `fmi2Error`
+    /// and the instance enters the Error state.
+    Failed(String),
+}
+
+/// A model that the layer can export as an FMI 2.0 Co-Simulation FMU.
+///
+/// Values of variables live in [`Values`]; the model holds its internal state.
+/// `Clone` copies the whole state for `fmi2GetFMUstate`.
+pub trait Model: Clone + Sized + 'static {
+    /// Version of the bytes [`Model::save`] writes; bump it on any change.
+    const STATE_VERSION: u32;
+
+    /// The description generated from the model's XML.
+    fn description() -> &'static ModelDescription;
+
+    /// A fresh model, as after `fmi2Instantiate` (start values are in `Values`).
+    fn instantiate(env: &Environment) -> Result<Self, String>;
+
+    /// Takes up parameter values: on every change in Initialization mode, on
+    /// leaving it, and after a tunable parameter changed while stepping.
+    fn configure(&mut self, values: &Values, phase: Phase) -> Result<(), String>;
+
+    /// Writes every output and calculated value from the current state and inputs.
+    fn calculate_values(&self, values: &mut Values);
+
+    /// Advances from `t` to `t + h` with the inputs held in `values`, and writes
+    /// the outputs at `t + h`.
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), StepError>;
+
+    /// Writes the internal state (not the values: the layer saves those).
+    fn save(&self, w: &mut StateWriter);
+
+    /// Restores what [`Model::save`] wrote, given the saved values.
+    fn load(&mut self, values: &Values, r: &mut StateReader<'_>) -> Result<(), StateError>;
+}
