@@ -774,6 +774,8 @@ macro_rules! export_fmu {
     ($model:ty) => {
         #[allow(missing_docs, non_snake_case, clippy::missing_safety_doc)]
         mod fmi2_exports {
+            #[allow(unused_imports)]
+            use super::*;
             use $crate::exports as x;
             use $crate::ffi::*;
             type M = $model;

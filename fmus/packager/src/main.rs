@@ -1,0 +1,141 @@
+//! `fmu-package`: packages one built FMU.
+//!
+//! ```text
+//! fmu-package --root DIR --lib-dir DIR --out-dir DIR MODEL...
+//! ```
+//!
+//! For each MODEL (a model name) it reads `ROOT/modeldescriptions/MODEL.xml`,
+//! takes `LIB_DIR/lib<model_identifier in snake case>.so` (the FMU crate's
+//! cdylib), `ROOT/fmus/<model in kebab case>/doc/model.html` and, where present,
+//! that crate's `resources/` directory, and writes `OUT_DIR/MODEL.fmu` with
+//! `modelDescription.xml`, `binaries/linux64/<model_identifier>.so`,
+//! `documentation/index.html` and `resources/…`.
+
+mod archive;
+mod documentation;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use archive::Entries;
+
+/// `PhantomPlant` → `phantom_plant` (the cdylib's file stem).
+fn snake(name: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in name.chars().enumerate() {
+        if c.is_ascii_uppercase() {
+            if i > 0 {
+                out.push('_');
+            }
+            out.push(c.to_ascii_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn add_dir(entries: &mut Entries, dir: &Path, prefix: &str) -> Result<(), String> {
+    let mut items: Vec<_> = std::fs::read_dir(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
+    items.sort_by_key(|e| e.file_name());
+    for item in items {
+        let name = item.file_name().to_string_lossy().into_owned();
+        let path = item.path();
+        let entry = format!("{prefix}/{name}");
+        if path.is_dir() {
+            add_dir(entries, &path, &entry)?;
+        } else {
+            entries.insert(entry, (read(&path)?, false));
+        }
+    }
+    Ok(())
+}
+
+fn package(root: &Path, lib_dir: &Path, out_dir: &Path, model: &str) -> Result<PathBuf, String> {
+    let xml_path = root.join("modeldescriptions").join(format!("{model}.xml"));
+    let md = armc_fmi2_xml::read(&xml_path)?;
+    if md.model_name != model {
+        return Err(format!("{}: modelName is '{}', not '{model}'", xml_path.display(), md.model_name));
+    }
+    let crate_dir = root.join("fmus").join(snake(model).replace('_', "-"));
+    let lib = lib_dir.join(format!("lib{}.so", snake(&md.model_identifier)));
+    let doc = crate_dir.join("doc").join("model.html");
+    let doc_html = String::from_utf8(read(&doc)?).map_err(|e| format!("{}: {e}", doc.display()))?;
+
+    let mut entries = Entries::new();
+    entries.insert("modelDescription.xml".into(), (read(&xml_path)?, false));
+    entries.insert(
+        format!("binaries/linux64/{}.so", md.model_identifier),
+        (read(&lib).map_err(|e| format!("{e} (build the crate in release mode first)"))?, true),
+    );
+    entries.insert(
+        "documentation/index.html".into(),
+        (documentation::index_html(&md, &doc_html).into_bytes(), false),
+    );
+    let resources = crate_dir.join("resources");
+    if resources.is_dir() {
+        add_dir(&mut entries, &resources, "resources")?;
+    }
+    let bytes = archive::zip_bytes(&entries)?;
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let out = out_dir.join(format!("{model}.fmu"));
+    std::fs::write(&out, bytes).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(out)
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    let usage = "usage: fmu-package --root DIR --lib-dir DIR --out-dir DIR MODEL...";
+    let (mut root, mut lib_dir, mut out_dir, mut models) = (None, None, None, Vec::new());
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = || it.next().cloned().ok_or_else(|| format!("{a} needs a value; {usage}"));
+        match a.as_str() {
+            "--root" => root = Some(PathBuf::from(value()?)),
+            "--lib-dir" => lib_dir = Some(PathBuf::from(value()?)),
+            "--out-dir" => out_dir = Some(PathBuf::from(value()?)),
+            s if s.starts_with("--") => return Err(format!("unknown option {s}; {usage}")),
+            s => models.push(s.to_owned()),
+        }
+    }
+    let (Some(root), Some(lib_dir), Some(out_dir)) = (root, lib_dir, out_dir) else {
+        return Err(usage.to_owned());
+    };
+    if models.is_empty() {
+        return Err(format!("no model named; {usage}"));
+    }
+    for m in models {
+        let out = package(&root, &lib_dir, &out_dir, &m).map_err(|e| format!("{m}: {e}"))?;
+        println!("{}", out.display());
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu-package: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names() {
+        assert_eq!(snake("PhantomPlant"), "phantom_plant");
+        assert_eq!(snake("EcgDetector"), "ecg_detector");
+        assert_eq!(snake("RhmpcController"), "rhmpc_controller");
+    }
+}
