@@ -5,9 +5,11 @@
 //! `G(s) = Ñ(p) / D̃(p)` exactly, and the scaled coefficients are all of order
 //! one or below, where the unscaled companion matrix has entries up to 1e11:
 //!
-//! `dx/dτ = Ã x + B̃ u`, `Ã` the companion matrix of `D̃`, `B̃ = e6`,
-//! `y = C̃ x` with `C̃ = [b̃0 … b̃4 0]`, and, since `C̃ B̃ = 0` (relative degree 2),
-//! `dy/dt = (1/h) C̃ Ã x = (1/h) [0 b̃0 … b̃4] x`.
+//! `dx/dτ = Ã x + B̃ u`, `Ã` the companion matrix of `D̃`, `B̃ = b̃0 e6`,
+//! `y = C̃ x` with `C̃ = [1 b̃1/b̃0 … b̃4/b̃0 0]`, and, since `C̃ B̃ = 0` (relative
+//! degree 2), `dy/dt = (1/h) C̃ Ã x = (1/h) [0 1 b̃1/b̃0 … b̃4/b̃0] x`.
+//! (The states are those of the plain controllable form scaled by b̃0, so that
+//! the first state *is* the rigid-body position and a rest position is exact.)
 //!
 //! Over one internal step (Δτ = 1), with the input held:
 //! `x[k+1] = Φ x[k] + Γ u[k]`, `[Φ Γ; 0 1] = exp([Ã B̃; 0 0])`
@@ -30,7 +32,7 @@ pub struct DiscreteAxis {
     pub phi: SMatrix<f64, N, N>,
     /// Γ = ∫₀¹ e^{Ãσ} dσ B̃.
     pub gamma: SVector<f64, N>,
-    /// Position output row C̃ (mm).
+    /// Position output row C̃ (mm), `C̃[0] = 1`.
     pub c_position: SVector<f64, N>,
     /// Velocity output row (1/h) C̃ Ã (mm/s).
     pub c_velocity: SVector<f64, N>,
@@ -48,16 +50,18 @@ impl DiscreteAxis {
         for k in 0..N {
             m[(N - 1, k)] = -scaled(g.den[k], k); // ẋ_6 = −Σ ã_k x_{k+1} + u
         }
-        m[(N - 1, N)] = 1.0; // B̃ = e6, in the augmented column
+        let b0 = scaled(g.num[0], 0);
+        m[(N - 1, N)] = b0; // B̃ = b̃0 e6, in the augmented column
         let e = m.exp();
         let phi = e.fixed_view::<N, N>(0, 0).into_owned();
         let gamma = e.fixed_view::<N, 1>(0, N).into_owned();
         let mut c_position = SVector::<f64, N>::zeros();
         let mut c_velocity = SVector::<f64, N>::zeros();
         for k in 0..5 {
-            c_position[k] = scaled(g.num[k], k);
-            c_velocity[k + 1] = scaled(g.num[k], k) / h;
+            c_position[k] = scaled(g.num[k], k) / b0;
+            c_velocity[k + 1] = scaled(g.num[k], k) / b0 / h;
         }
+        c_position[0] = 1.0; // b̃0 / b̃0, exactly
         DiscreteAxis {
             h,
             phi,
@@ -68,10 +72,10 @@ impl DiscreteAxis {
     }
 
     /// The state at rest at position `y0`: only the deepest integrator is non-zero
-    /// (x1 = y0 / b̃0), so the velocity is zero and, with zero torque, stays so.
+    /// (x1 = y0), so the velocity is zero and, with zero torque, stays so.
     pub fn rest_state(&self, y0: f64) -> SVector<f64, N> {
         let mut x = SVector::<f64, N>::zeros();
-        x[0] = y0 / self.c_position[0];
+        x[0] = y0;
         x
     }
 
