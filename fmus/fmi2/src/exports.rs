@@ -39,8 +39,8 @@ fn guard<R>(fallback: R, f: impl FnOnce() -> R) -> R {
 }
 
 /// A message for the only channel left when there is no instance to log through.
-fn report_without_instance<M: Model>(f: Function, why: &str) {
-    eprintln!("{}: {}: {why}", M::description().model_identifier, f.name());
+fn report_without_instance<M: Model>(function: &str, why: &str) {
+    eprintln!("{}: {function}: {why}", M::description().model_identifier);
 }
 
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
@@ -64,12 +64,12 @@ unsafe fn with_instance<M: Model>(
 ) -> Fmi2Status {
     guard(Status::Error.raw(), || {
         if c.is_null() {
-            report_without_instance::<M>(f, "the fmi2Component is NULL");
+            report_without_instance::<M>(f.name(), "the fmi2Component is NULL");
             return Status::Error.raw();
         }
         if !live().contains(&(c as usize)) {
             report_without_instance::<M>(
-                f,
+                f.name(),
                 &format!("{c:p} is not a live instance of this FMU (never instantiated, or already freed)"),
             );
             return Status::Error.raw();
@@ -80,7 +80,7 @@ unsafe fn with_instance<M: Model>(
             Ok(g) => g,
             Err(TryLockError::WouldBlock) => {
                 report_without_instance::<M>(
-                    f,
+                    f.name(),
                     "the instance is busy in another call (concurrent or re-entrant use of one instance)",
                 );
                 return Status::Error.raw();
@@ -201,10 +201,7 @@ pub unsafe fn instantiate<M: Model>(
     guard(ptr::null_mut(), || {
         // SAFETY: NULL or a pointer to the importer's callback struct.
         let Some(functions) = (unsafe { functions.as_ref() }).copied() else {
-            report_without_instance::<M>(
-                Function::FreeInstance,
-                "fmi2Instantiate: the fmi2CallbackFunctions pointer is NULL",
-            );
+            report_without_instance::<M>("fmi2Instantiate", "the fmi2CallbackFunctions pointer is NULL");
             return ptr::null_mut();
         };
         // SAFETY: NULL or NUL-terminated.
@@ -267,7 +264,7 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
         if !registry.contains(&(c as usize)) {
             drop(registry);
             report_without_instance::<M>(
-                Function::FreeInstance,
+                "fmi2FreeInstance",
                 &format!("{c:p} is not a live instance of this FMU (already freed?)"),
             );
             return;
@@ -277,7 +274,7 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
         if matches!(component.instance.try_lock(), Err(TryLockError::WouldBlock)) {
             drop(registry);
             report_without_instance::<M>(
-                Function::FreeInstance,
+                "fmi2FreeInstance",
                 "the instance is busy in another call and was not freed",
             );
             return;

@@ -3,6 +3,10 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
+// C enums with only non-negative values have type `unsigned int` under gcc and
+// clang; `fmi2Status`, `fmi2Type` and `fmi2StatusKind` are written so here, as
+// bindgen sees the headers.
+
 /// `fmi2Component`: the opaque instance pointer handed to the importer.
 pub type Fmi2Component = *mut c_void;
 /// `fmi2ComponentEnvironment`: the importer's pointer passed back to its logger.
@@ -28,11 +32,11 @@ pub const FMI2_TRUE: Fmi2Boolean = 1;
 pub const FMI2_FALSE: Fmi2Boolean = 0;
 
 /// `fmi2Status` as returned over the C boundary.
-pub type Fmi2Status = c_int;
+pub type Fmi2Status = c_uint;
 
 /// `fmi2Status` values, ordered by severity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-#[repr(i32)]
+#[repr(u32)]
 pub enum Status {
     /// `fmi2OK`
     Ok = 0,
@@ -68,12 +72,12 @@ impl Status {
 }
 
 /// `fmi2Type`: `fmi2ModelExchange` = 0, `fmi2CoSimulation` = 1.
-pub type Fmi2Type = c_int;
+pub type Fmi2Type = c_uint;
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
 
 /// `fmi2StatusKind`.
-pub type Fmi2StatusKind = c_int;
+pub type Fmi2StatusKind = c_uint;
 /// `fmi2DoStepStatus`.
 pub const FMI2_DO_STEP_STATUS: Fmi2StatusKind = 0;
 /// `fmi2PendingStatus`.
