@@ -12,14 +12,37 @@ use std::ptr;
 use armc_fmi2::ffi::{Fmi2CallbackFunctions, Fmi2Component};
 use armc_fmi2::{
     BooleanRef, Capabilities, Causality, Environment, Initial, IntegerRef, Model, ModelDescription,
-    Phase, RealRef, StateError, StateReader, StateWriter, StepError, StringRef, Values, Variability,
-    Variable,
+    Phase, RealRef, StateError, StateReader, StateWriter, StepError, StringRef, Values,
+    Variability, Variable,
 };
 use armc_tests::log_capture;
 use fmi::fmi2::binding as b;
 
-const fn var<T: Copy>(name: &'static str, vr: u32, c: Causality, v: Variability, i: Initial, start: Option<T>, min: Option<T>, max: Option<T>) -> Variable<T> {
-    Variable { name, value_reference: vr, causality: c, variability: v, initial: i, start, min, max, unit: None }
+const fn var<T: Copy>(
+    name: &'static str,
+    vr: u32,
+    c: Causality,
+    v: Variability,
+    i: Initial,
+    start: Option<T>,
+) -> Variable<T> {
+    Variable {
+        name,
+        value_reference: vr,
+        causality: c,
+        variability: v,
+        initial: i,
+        start,
+        min: None,
+        max: None,
+        unit: None,
+    }
+}
+
+const fn ranged<T: Copy>(mut var: Variable<T>, min: T, max: T) -> Variable<T> {
+    var.min = Some(min);
+    var.max = Some(max);
+    var
 }
 
 use Causality::*;
@@ -27,19 +50,23 @@ use Initial::*;
 use Variability::*;
 
 static REALS: [Variable<f64>; 3] = [
-    var("x", 0, Output, Continuous, Calculated, None, None, None),
-    var("u", 1, Input, Continuous, Exact, Some(0.0), None, None),
-    var("k", 2, Parameter, Tunable, Exact, Some(1.0), Some(0.0), Some(10.0)),
+    var("x", 0, Output, Continuous, Calculated, None),
+    var("u", 1, Input, Continuous, Exact, Some(0.0)),
+    ranged(var("k", 2, Parameter, Tunable, Exact, Some(1.0)), 0.0, 10.0),
 ];
 static INTEGERS: [Variable<i32>; 3] = [
-    var("count", 0, Output, Discrete, Calculated, None, None, None),
-    var("panicAt", 1, Parameter, Fixed, Exact, Some(-1), None, None),
-    var("limit", 2, Parameter, Tunable, Exact, Some(100), Some(0), Some(100)),
+    var("count", 0, Output, Discrete, Calculated, None),
+    var("panicAt", 1, Parameter, Fixed, Exact, Some(-1)),
+    ranged(
+        var("limit", 2, Parameter, Tunable, Exact, Some(100)),
+        0,
+        100,
+    ),
 ];
-static BOOLEANS: [Variable<bool>; 1] = [var("frozen", 0, Input, Discrete, Exact, Some(false), None, None)];
+static BOOLEANS: [Variable<bool>; 1] = [var("frozen", 0, Input, Discrete, Exact, Some(false))];
 static STRINGS: [Variable<&'static str>; 2] = [
-    var("label", 0, Parameter, Fixed, Exact, Some("none"), None, None),
-    var("echo", 1, Output, Discrete, Calculated, None, None, None),
+    var("label", 0, Parameter, Fixed, Exact, Some("none")),
+    var("echo", 1, Output, Discrete, Calculated, None),
 ];
 
 static DESCRIPTION: ModelDescription = ModelDescription {
@@ -271,16 +298,33 @@ fn integer_boolean_and_string_inputs_are_checked() {
         assert!(log_capture::logged(name, &["'label'", "not UTF-8"]));
         let limit = IntegerRef(2);
         assert_eq!(fmi2SetInteger(c, &limit.0, 1, &101), ERROR);
-        assert!(log_capture::logged(name, &["'limit'", "101 is above its maximum 100"]));
+        assert!(log_capture::logged(
+            name,
+            &["'limit'", "101 is above its maximum 100"]
+        ));
         assert_eq!(fmi2SetBoolean(c, &FROZEN.0, 1, &7), ERROR);
-        assert!(log_capture::logged(name, &["'frozen'", "neither fmi2True (1) nor fmi2False (0)"]));
+        assert!(log_capture::logged(
+            name,
+            &["'frozen'", "neither fmi2True (1) nor fmi2False (0)"]
+        ));
         assert_eq!(set_real(c, K, -1.0), ERROR);
         assert!(log_capture::logged(name, &["'k'", "below its minimum 0"]));
         initialise(c);
         let s = CString::new("late").unwrap();
-        assert_eq!(fmi2SetString(c, &LABEL.0, 1, &s.as_ptr()), ERROR, "fixed after initialisation");
-        assert!(log_capture::logged(name, &["'label'", "cannot be set in state StepComplete"]));
-        assert_eq!(get_string(c, ECHO), "none", "the start value survives the refused calls");
+        assert_eq!(
+            fmi2SetString(c, &LABEL.0, 1, &s.as_ptr()),
+            ERROR,
+            "fixed after initialisation"
+        );
+        assert!(log_capture::logged(
+            name,
+            &["'label'", "cannot be set in state StepComplete"]
+        ));
+        assert_eq!(
+            get_string(c, ECHO),
+            "none",
+            "the start value survives the refused calls"
+        );
         fmi2FreeInstance(c);
     }
 }
@@ -297,10 +341,24 @@ fn a_panic_in_the_model_becomes_an_error_and_the_error_state() {
         assert_eq!(set_real(c, U, 1.0), OK);
         assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), OK);
         assert_eq!(fmi2DoStep(c, 0.5, 0.5, 1), OK);
-        assert_eq!(fmi2DoStep(c, 1.0, 0.5, 1), ERROR, "the panic did not cross the C boundary");
-        assert!(log_capture::logged(name, &["fmi2DoStep", "internal error: test panic at step 3", "Error state"]));
+        assert_eq!(
+            fmi2DoStep(c, 1.0, 0.5, 1),
+            ERROR,
+            "the panic did not cross the C boundary"
+        );
+        assert!(log_capture::logged(
+            name,
+            &[
+                "fmi2DoStep",
+                "internal error: test panic at step 3",
+                "Error state"
+            ]
+        ));
         assert_eq!(fmi2DoStep(c, 1.0, 0.5, 1), ERROR);
-        assert!(log_capture::logged(name, &["fmi2DoStep", "not allowed in state Error"]));
+        assert!(log_capture::logged(
+            name,
+            &["fmi2DoStep", "not allowed in state Error"]
+        ));
         // Values stay readable for diagnosis; Reset recovers.
         assert_eq!(get_real(c, X), 1.0);
         assert_eq!(fmi2Reset(c), OK);
@@ -329,7 +387,10 @@ fn serialised_state_carries_every_type() {
         assert_eq!(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size), OK);
         assert_eq!(fmi2Reset(c), OK);
         let mut restored = ptr::null_mut();
-        assert_eq!(fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut restored), OK);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut restored),
+            OK
+        );
         assert_eq!(fmi2SetFMUstate(c, restored), OK);
         assert_eq!(get_real(c, X), 0.5);
         assert_eq!(get_integer(c, COUNT), 1);

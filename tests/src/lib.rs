@@ -11,7 +11,8 @@ use fmi::traits::FmiImport;
 
 /// The workspace root.
 pub fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    root.canonicalize().unwrap_or(root)
 }
 
 /// The directory of packaged FMUs: `$ARMC_FMU_DIR`, or `dist/fmus` in the workspace.
@@ -41,7 +42,8 @@ pub fn import(model: &str) -> Fmi2Import {
 
 /// The model description inside an unpacked FMU, read by armc-fmi2-xml.
 pub fn description(import: &Fmi2Import) -> armc_fmi2_xml::ModelDescription {
-    armc_fmi2_xml::read(&import.archive_path().join("modelDescription.xml")).expect("valid model description")
+    armc_fmi2_xml::read(&import.archive_path().join("modelDescription.xml"))
+        .expect("valid model description")
 }
 
 /// The value reference of variable `name`, looked up in the FMU's own XML.
@@ -61,6 +63,12 @@ pub fn vrs(md: &armc_fmi2_xml::ModelDescription, names: &[&str]) -> Vec<u32> {
 /// The shared library inside an unpacked FMU.
 pub fn shared_library(import: &Fmi2Import) -> PathBuf {
     let md = import.model_description();
-    let id = &md.co_simulation.as_ref().expect("a CS FMU").model_identifier;
-    import.archive_path().join(import.shared_lib_path(id).expect("linux64"))
+    let id = &md
+        .co_simulation
+        .as_ref()
+        .expect("a CS FMU")
+        .model_identifier;
+    import
+        .archive_path()
+        .join(import.shared_lib_path(id).expect("linux64"))
 }

@@ -31,7 +31,10 @@ impl log::Log for Capture {
             level: record.level(),
             message: record.args().to_string(),
         };
-        self.lines.lock().unwrap_or_else(|p| p.into_inner()).push(line);
+        self.lines
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .push(line);
     }
 
     fn flush(&self) {}

@@ -49,11 +49,21 @@ fn element(text: &str, e: &BytesStart<'_>, pos: usize) -> Result<Element, String
     let name = e.name().into_inner().to_owned();
     let mut attributes = Vec::new();
     for a in e.attributes() {
-        let a = a.map_err(|err| format!("line {}: bad attribute in <{name}>: {err}", line_of(text, pos)))?;
+        let a = a.map_err(|err| {
+            format!(
+                "line {}: bad attribute in <{name}>: {err}",
+                line_of(text, pos)
+            )
+        })?;
         let key = a.key.into_inner().to_owned();
         let value = a
             .normalized_value(XmlVersion::Implicit1_0)
-            .map_err(|err| format!("line {}: bad value of {name}/@{key}: {err}", line_of(text, pos)))?
+            .map_err(|err| {
+                format!(
+                    "line {}: bad value of {name}/@{key}: {err}",
+                    line_of(text, pos)
+                )
+            })?
             .into_owned();
         attributes.push((key, value));
     }
@@ -96,7 +106,10 @@ pub fn parse(text: &str) -> Result<Element, String> {
         }
     }
     if !stack.is_empty() {
-        return Err(format!("unclosed element <{}>", stack.last().map(|e| e.name.as_str()).unwrap_or("?")));
+        return Err(format!(
+            "unclosed element <{}>",
+            stack.last().map(|e| e.name.as_str()).unwrap_or("?")
+        ));
     }
     root.ok_or_else(|| "no root element".to_owned())
 }
@@ -112,7 +125,10 @@ mod tests {
         assert_eq!(root.attr("x"), Some("1 & 2"));
         assert_eq!(root.children.len(), 2);
         assert_eq!(root.child("b").unwrap().line, 2);
-        assert_eq!(root.child("c").unwrap().child("d").unwrap().attr("y"), Some("z"));
+        assert_eq!(
+            root.child("c").unwrap().child("d").unwrap().attr("y"),
+            Some("z")
+        );
     }
 
     #[test]

@@ -44,7 +44,8 @@ mod tests {
     use super::*;
 
     fn phantom() -> ModelDescription {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modeldescriptions/PhantomPlant.xml");
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modeldescriptions/PhantomPlant.xml");
         read(&path).unwrap()
     }
 
@@ -61,12 +62,15 @@ mod tests {
     #[test]
     fn generated_code_names_every_variable() {
         let code = codegen::generate(&phantom(), "PhantomPlant.xml").unwrap();
-        assert!(code.contains("pub const TORQUE1: ::armc_fmi2::RealRef = ::armc_fmi2::RealRef(0);"));
+        assert!(
+            code.contains("pub const TORQUE1: ::armc_fmi2::RealRef = ::armc_fmi2::RealRef(0);")
+        );
         assert!(code.contains("start: Some(0.0005_f64)"));
     }
 
     fn with(xml_edit: impl Fn(String) -> String) -> Result<ModelDescription, String> {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modeldescriptions/PhantomPlant.xml");
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modeldescriptions/PhantomPlant.xml");
         ModelDescription::parse(&xml_edit(std::fs::read_to_string(path).unwrap()))
     }
 
@@ -74,11 +78,19 @@ mod tests {
     fn broken_descriptions_are_refused_with_the_reason() {
         let e = with(|s| s.replace("valueReference=\"12\"", "valueReference=\"14\"")).unwrap_err();
         assert!(e.contains("without gaps"), "{e}");
-        let e = with(|s| s.replacen("<Unknown index=\"9\" dependencies=\"\"/>", "", 1)).unwrap_err();
+        let e =
+            with(|s| s.replacen("<Unknown index=\"9\" dependencies=\"\"/>", "", 1)).unwrap_err();
         assert!(e.contains("Outputs"), "{e}");
-        let e = with(|s| s.replace("<Real unit=\"N.mm\" start=\"0\"/>", "<Real unit=\"N.mm\"/>")).unwrap_err();
+        let e = with(|s| s.replace("<Real unit=\"N.mm\" start=\"0\"/>", "<Real unit=\"N.mm\"/>"))
+            .unwrap_err();
         assert!(e.contains("needs a start value"), "{e}");
-        let e = with(|s| s.replace("start=\"0.0005\" min=\"1e-05\"", "start=\"0.5\" min=\"1e-05\"")).unwrap_err();
+        let e = with(|s| {
+            s.replace(
+                "start=\"0.0005\" min=\"1e-05\"",
+                "start=\"0.5\" min=\"1e-05\"",
+            )
+        })
+        .unwrap_err();
         assert!(e.contains("outside [min, max]"), "{e}");
         let e = with(|s| s.replace("name=\"logAll\"", "name=\"logEverything\"")).unwrap_err();
         assert!(e.contains("logAll"), "{e}");

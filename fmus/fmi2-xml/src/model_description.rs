@@ -137,10 +137,16 @@ impl ModelDescription {
     }
 
     fn check(&self) -> Result<(), String> {
-        let declared: BTreeSet<&str> = self.log_categories.iter().map(|(n, _)| n.as_str()).collect();
+        let declared: BTreeSet<&str> = self
+            .log_categories
+            .iter()
+            .map(|(n, _)| n.as_str())
+            .collect();
         for required in REQUIRED_CATEGORIES {
             if !declared.contains(required) {
-                return Err(format!("<LogCategories> lacks the category '{required}' that the layer logs in"));
+                return Err(format!(
+                    "<LogCategories> lacks the category '{required}' that the layer logs in"
+                ));
             }
         }
         let mut names = BTreeSet::new();
@@ -150,8 +156,16 @@ impl ModelDescription {
             if !names.insert(v.name.as_str()) {
                 return Err(format!("{at}: the name is declared twice"));
             }
-            if !refs.entry(v.var_type).or_default().insert(v.value_reference) {
-                return Err(format!("{at}: {} value reference {} is used twice", v.var_type.name(), v.value_reference));
+            if !refs
+                .entry(v.var_type)
+                .or_default()
+                .insert(v.value_reference)
+            {
+                return Err(format!(
+                    "{at}: {} value reference {} is used twice",
+                    v.var_type.name(),
+                    v.value_reference
+                ));
             }
             self.check_start(v, &at)?;
         }
@@ -195,7 +209,10 @@ impl ModelDescription {
         for u in self.outputs.iter().chain(&self.initial_unknowns) {
             for d in u.dependencies.iter().flatten() {
                 if *d == 0 || *d > self.variables.len() {
-                    return Err(format!("<Unknown index=\"{}\">: dependency {d} is not a variable index", u.index));
+                    return Err(format!(
+                        "<Unknown index=\"{}\">: dependency {d} is not a variable index",
+                        u.index
+                    ));
                 }
             }
         }
@@ -207,10 +224,16 @@ impl ModelDescription {
             || (matches!(v.initial, Initial::Exact | Initial::Approx)
                 && v.causality != Causality::Independent);
         if needs_start && v.start.is_none() {
-            return Err(format!("{at}: causality {:?} with initial {:?} needs a start value", v.causality, v.initial));
+            return Err(format!(
+                "{at}: causality {:?} with initial {:?} needs a start value",
+                v.causality, v.initial
+            ));
         }
-        if v.initial == Initial::Calculated && v.causality != Causality::Input && v.start.is_some() {
-            return Err(format!("{at}: initial calculated must not have a start value"));
+        if v.initial == Initial::Calculated && v.causality != Causality::Input && v.start.is_some()
+        {
+            return Err(format!(
+                "{at}: initial calculated must not have a start value"
+            ));
         }
         match v.var_type {
             VarType::Real => {
@@ -225,16 +248,22 @@ impl ModelDescription {
                         })
                         .transpose()
                 };
-                let (start, min, max) = (p(&v.start, "start")?, p(&v.min, "min")?, p(&v.max, "max")?);
+                let (start, min, max) =
+                    (p(&v.start, "start")?, p(&v.min, "min")?, p(&v.max, "max")?);
                 check_order(at, start, min, max)
             }
             VarType::Integer => {
                 let p = |s: &Option<String>, what: &str| -> Result<Option<i32>, String> {
                     s.as_deref()
-                        .map(|x| x.trim().parse::<i32>().map_err(|_| format!("{at}: {what} '{x}' is not a 32-bit integer")))
+                        .map(|x| {
+                            x.trim()
+                                .parse::<i32>()
+                                .map_err(|_| format!("{at}: {what} '{x}' is not a 32-bit integer"))
+                        })
                         .transpose()
                 };
-                let (start, min, max) = (p(&v.start, "start")?, p(&v.min, "min")?, p(&v.max, "max")?);
+                let (start, min, max) =
+                    (p(&v.start, "start")?, p(&v.min, "min")?, p(&v.max, "max")?);
                 check_order(at, start, min, max)
             }
             VarType::Boolean => match v.start.as_deref() {
@@ -257,10 +286,10 @@ fn check_order<T: PartialOrd + std::fmt::Display + Copy>(
     {
         return Err(format!("{at}: min {lo} is above max {hi}"));
     }
-    if let Some(s) = start {
-        if min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi) {
-            return Err(format!("{at}: start {s} lies outside [min, max]"));
-        }
+    if let Some(s) = start
+        && (min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi))
+    {
+        return Err(format!("{at}: start {s} lies outside [min, max]"));
     }
     Ok(())
 }
@@ -323,36 +352,52 @@ fn default_initial(c: Causality, v: Variability) -> Initial {
 }
 
 fn unknowns(parent: Option<&Element>) -> Result<Vec<Unknown>, String> {
-    let Some(parent) = parent else { return Ok(Vec::new()) };
+    let Some(parent) = parent else {
+        return Ok(Vec::new());
+    };
     parent
         .children_named("Unknown")
         .map(|u| {
-            let index = req(u, "index")?
-                .parse::<usize>()
-                .map_err(|_| format!("line {}: Unknown/@index is not a positive integer", u.line))?;
+            let index = req(u, "index")?.parse::<usize>().map_err(|_| {
+                format!("line {}: Unknown/@index is not a positive integer", u.line)
+            })?;
             let dependencies = u
                 .attr("dependencies")
                 .map(|d| {
                     d.split_whitespace()
-                        .map(|x| x.parse::<usize>().map_err(|_| format!("line {}: dependency '{x}' is not an index", u.line)))
+                        .map(|x| {
+                            x.parse::<usize>().map_err(|_| {
+                                format!("line {}: dependency '{x}' is not an index", u.line)
+                            })
+                        })
                         .collect::<Result<Vec<_>, _>>()
                 })
                 .transpose()?;
-            Ok(Unknown { index, dependencies })
+            Ok(Unknown {
+                index,
+                dependencies,
+            })
         })
         .collect()
 }
 
 fn from_root(root: &Element) -> Result<ModelDescription, String> {
     if root.name != "fmiModelDescription" {
-        return Err(format!("the root element is <{}>, not <fmiModelDescription>", root.name));
+        return Err(format!(
+            "the root element is <{}>, not <fmiModelDescription>",
+            root.name
+        ));
     }
     let fmi_version = req(root, "fmiVersion")?;
     if fmi_version != "2.0" {
-        return Err(format!("fmiVersion is '{fmi_version}'; this layer implements FMI 2.0"));
+        return Err(format!(
+            "fmiVersion is '{fmi_version}'; this layer implements FMI 2.0"
+        ));
     }
     if root.child("ModelExchange").is_some() {
-        return Err("<ModelExchange> is declared, but the layer implements Co-Simulation only".into());
+        return Err(
+            "<ModelExchange> is declared, but the layer implements Co-Simulation only".into(),
+        );
     }
     let cs = root
         .child("CoSimulation")
@@ -365,7 +410,9 @@ fn from_root(root: &Element) -> Result<ModelDescription, String> {
                 .map(|unit| {
                     Ok((
                         req(unit, "name")?.to_owned(),
-                        unit.child("BaseUnit").map(|b| b.attributes.clone()).unwrap_or_default(),
+                        unit.child("BaseUnit")
+                            .map(|b| b.attributes.clone())
+                            .unwrap_or_default(),
                     ))
                 })
                 .collect::<Result<Vec<_>, String>>()
@@ -376,7 +423,12 @@ fn from_root(root: &Element) -> Result<ModelDescription, String> {
         .child("LogCategories")
         .map(|l| {
             l.children_named("Category")
-                .map(|c| Ok((req(c, "name")?.to_owned(), c.attr("description").map(str::to_owned))))
+                .map(|c| {
+                    Ok((
+                        req(c, "name")?.to_owned(),
+                        c.attr("description").map(str::to_owned),
+                    ))
+                })
                 .collect::<Result<Vec<_>, String>>()
         })
         .transpose()?
@@ -392,7 +444,9 @@ fn from_root(root: &Element) -> Result<ModelDescription, String> {
             })
         })
         .transpose()?;
-    let mv = root.child("ModelVariables").ok_or("<ModelVariables> is missing")?;
+    let mv = root
+        .child("ModelVariables")
+        .ok_or("<ModelVariables> is missing")?;
     let mut variables = Vec::new();
     for (i, sv) in mv.children_named("ScalarVariable").enumerate() {
         let name = req(sv, "name")?.to_owned();
@@ -405,7 +459,9 @@ fn from_root(root: &Element) -> Result<ModelDescription, String> {
         let v = match sv.attr("variability") {
             Some(s) => variability(s).ok_or_else(|| at(&format!("unknown variability '{s}'")))?,
             None if c == Causality::Parameter || c == Causality::CalculatedParameter => {
-                return Err(at("a parameter needs an explicit variability (fixed or tunable)"));
+                return Err(at(
+                    "a parameter needs an explicit variability (fixed or tunable)",
+                ));
             }
             None => Variability::Continuous,
         };
@@ -444,7 +500,9 @@ fn from_root(root: &Element) -> Result<ModelDescription, String> {
             index: i + 1,
         });
     }
-    let ms = root.child("ModelStructure").ok_or("<ModelStructure> is missing")?;
+    let ms = root
+        .child("ModelStructure")
+        .ok_or("<ModelStructure> is missing")?;
     Ok(ModelDescription {
         model_name: req(root, "modelName")?.to_owned(),
         guid: req(root, "guid")?.to_owned(),

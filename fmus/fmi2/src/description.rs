@@ -82,8 +82,7 @@ impl<T> Variable<T> {
     /// tunable parameters (FMI 2.0 section 4.2.4).
     pub fn settable_while_stepping(&self) -> bool {
         self.causality == Causality::Input
-            || (self.causality == Causality::Parameter
-                && self.variability == Variability::Tunable)
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
     }
 
     /// Whether this variable is a parameter, whose change requires the model to

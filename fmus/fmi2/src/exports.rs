@@ -70,7 +70,9 @@ unsafe fn with_instance<M: Model>(
         if !live().contains(&(c as usize)) {
             report_without_instance::<M>(
                 f.name(),
-                &format!("{c:p} is not a live instance of this FMU (never instantiated, or already freed)"),
+                &format!(
+                    "{c:p} is not a live instance of this FMU (never instantiated, or already freed)"
+                ),
             );
             return Status::Error.raw();
         }
@@ -201,11 +203,16 @@ pub unsafe fn instantiate<M: Model>(
     guard(ptr::null_mut(), || {
         // SAFETY: NULL or a pointer to the importer's callback struct.
         let Some(functions) = (unsafe { functions.as_ref() }).copied() else {
-            report_without_instance::<M>("fmi2Instantiate", "the fmi2CallbackFunctions pointer is NULL");
+            report_without_instance::<M>(
+                "fmi2Instantiate",
+                "the fmi2CallbackFunctions pointer is NULL",
+            );
             return ptr::null_mut();
         };
         // SAFETY: NULL or NUL-terminated.
-        let name = unsafe { opt_str(instance_name, "instanceName") }.ok().flatten();
+        let name = unsafe { opt_str(instance_name, "instanceName") }
+            .ok()
+            .flatten();
         let logger = Logger::new(
             functions.logger,
             functions.component_environment,
@@ -327,7 +334,10 @@ pub unsafe fn setup_experiment<M: Model>(
     // SAFETY: forwarded contract.
     unsafe {
         with_instance::<M>(c, Function::SetupExperiment, |inst| {
-            inst.setup_experiment(start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time))
+            inst.setup_experiment(
+                start_time,
+                (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+            )
         })
     }
 }
@@ -519,7 +529,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
             if size.is_null() {
                 return Err(null_error("size"));
             }
-            let bytes = inst.serialize_fmu_state(Function::SerializedFmuStateSize, state as usize)?;
+            let bytes =
+                inst.serialize_fmu_state(Function::SerializedFmuStateSize, state as usize)?;
             *size = bytes.len();
             Ok(())
         })
@@ -645,7 +656,12 @@ pub unsafe fn get_real_output_derivatives<M: Model>(c: Fmi2Component) -> Fmi2Sta
 ///
 /// # Safety
 /// As [`with_instance`].
-pub unsafe fn do_step<M: Model>(c: Fmi2Component, t: f64, h: f64, _no_set_prior: Fmi2Boolean) -> Fmi2Status {
+pub unsafe fn do_step<M: Model>(
+    c: Fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: Fmi2Boolean,
+) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe { with_instance::<M>(c, Function::DoStep, |inst| inst.do_step(t, h)) }
 }
@@ -656,7 +672,11 @@ pub unsafe fn do_step<M: Model>(c: Fmi2Component, t: f64, h: f64, _no_set_prior:
 /// As [`with_instance`].
 pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { with_instance::<M>(c, Function::CancelStep, |inst| inst.require(Function::CancelStep)) }
+    unsafe {
+        with_instance::<M>(c, Function::CancelStep, |inst| {
+            inst.require(Function::CancelStep)
+        })
+    }
 }
 
 fn status_kind_name(kind: Fmi2StatusKind) -> String {
@@ -703,7 +723,11 @@ unsafe fn status_query<M: Model, T>(
 ///
 /// # Safety
 /// As [`status_query`].
-pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Status) -> Fmi2Status {
+pub unsafe fn get_status<M: Model>(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Status,
+) -> Fmi2Status {
     // SAFETY: forwarded contracts.
     unsafe { status_query::<M, Fmi2Status>(c, Function::GetStatus, kind, value, |_, _| None) }
 }
@@ -712,7 +736,11 @@ pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, value
 ///
 /// # Safety
 /// As [`status_query`].
-pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut f64) -> Fmi2Status {
+pub unsafe fn get_real_status<M: Model>(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut f64,
+) -> Fmi2Status {
     // SAFETY: forwarded contracts.
     unsafe {
         status_query::<M, f64>(c, Function::GetRealStatus, kind, value, |inst, k| {
@@ -731,7 +759,9 @@ pub unsafe fn get_integer_status<M: Model>(
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
     // SAFETY: forwarded contracts.
-    unsafe { status_query::<M, Fmi2Integer>(c, Function::GetIntegerStatus, kind, value, |_, _| None) }
+    unsafe {
+        status_query::<M, Fmi2Integer>(c, Function::GetIntegerStatus, kind, value, |_, _| None)
+    }
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated`.
@@ -746,7 +776,10 @@ pub unsafe fn get_boolean_status<M: Model>(
     // SAFETY: forwarded contracts.
     unsafe {
         status_query::<M, Fmi2Boolean>(c, Function::GetBooleanStatus, kind, value, |inst, k| {
-            (k == FMI2_TERMINATED).then(|| inst.terminated_status().map(|t| if t { FMI2_TRUE } else { FMI2_FALSE }))
+            (k == FMI2_TERMINATED).then(|| {
+                inst.terminated_status()
+                    .map(|t| if t { FMI2_TRUE } else { FMI2_FALSE })
+            })
         })
     }
 }
@@ -786,11 +819,24 @@ macro_rules! export_fmu {
                 x::get_version()
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, on: Fmi2Boolean, n: usize, cats: *const Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: Fmi2Component,
+                on: Fmi2Boolean,
+                n: usize,
+                cats: *const Fmi2String,
+            ) -> Fmi2Status {
                 unsafe { x::set_debug_logging::<M>(c, on, n, cats) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(name: Fmi2String, t: Fmi2Type, guid: Fmi2String, res: Fmi2String, f: *const Fmi2CallbackFunctions, visible: Fmi2Boolean, on: Fmi2Boolean) -> Fmi2Component {
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: Fmi2String,
+                t: Fmi2Type,
+                guid: Fmi2String,
+                res: Fmi2String,
+                f: *const Fmi2CallbackFunctions,
+                visible: Fmi2Boolean,
+                on: Fmi2Boolean,
+            ) -> Fmi2Component {
                 unsafe { x::instantiate::<M>(name, t, guid, res, f, visible, on) }
             }
             #[unsafe(no_mangle)]
@@ -798,7 +844,14 @@ macro_rules! export_fmu {
                 unsafe { x::free_instance::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: Fmi2Component, tol_def: Fmi2Boolean, tol: f64, start: f64, stop_def: Fmi2Boolean, stop: f64) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: Fmi2Component,
+                tol_def: Fmi2Boolean,
+                tol: f64,
+                start: f64,
+                stop_def: Fmi2Boolean,
+                stop: f64,
+            ) -> Fmi2Status {
                 unsafe { x::setup_experiment::<M>(c, tol_def, tol, start, stop_def, stop) }
             }
             #[unsafe(no_mangle)]
@@ -818,75 +871,163 @@ macro_rules! export_fmu {
                 unsafe { x::reset::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut f64) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut f64,
+            ) -> Fmi2Status {
                 unsafe { x::get_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Integer) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Integer,
+            ) -> Fmi2Status {
                 unsafe { x::get_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Boolean) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
                 unsafe { x::get_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2String,
+            ) -> Fmi2Status {
                 unsafe { x::get_string::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const f64) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const f64,
+            ) -> Fmi2Status {
                 unsafe { x::set_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Integer) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Integer,
+            ) -> Fmi2Status {
                 unsafe { x::set_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Boolean) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Boolean,
+            ) -> Fmi2Status {
                 unsafe { x::set_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2String,
+            ) -> Fmi2Status {
                 unsafe { x::set_string::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
                 unsafe { x::get_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, s: Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+            ) -> Fmi2Status {
                 unsafe { x::set_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
                 unsafe { x::free_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, s: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                size: *mut usize,
+            ) -> Fmi2Status {
                 unsafe { x::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, s: Fmi2FmuState, b: *mut Fmi2Byte, size: usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                b: *mut Fmi2Byte,
+                size: usize,
+            ) -> Fmi2Status {
                 unsafe { x::serialize_fmu_state::<M>(c, s, b, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, b: *const Fmi2Byte, size: usize, s: *mut Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: Fmi2Component,
+                b: *const Fmi2Byte,
+                size: usize,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
                 unsafe { x::deserialize_fmu_state::<M>(c, b, size, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: Fmi2Component, _u: *const Fmi2ValueReference, _nu: usize, _k: *const Fmi2ValueReference, _nk: usize, _dk: *const f64, _du: *mut f64) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: Fmi2Component,
+                _u: *const Fmi2ValueReference,
+                _nu: usize,
+                _k: *const Fmi2ValueReference,
+                _nk: usize,
+                _dk: *const f64,
+                _du: *mut f64,
+            ) -> Fmi2Status {
                 unsafe { x::get_directional_derivative::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: Fmi2Component, _vr: *const Fmi2ValueReference, _n: usize, _order: *const Fmi2Integer, _v: *const f64) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Fmi2ValueReference,
+                _n: usize,
+                _order: *const Fmi2Integer,
+                _v: *const f64,
+            ) -> Fmi2Status {
                 unsafe { x::set_real_input_derivatives::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: Fmi2Component, _vr: *const Fmi2ValueReference, _n: usize, _order: *const Fmi2Integer, _v: *mut f64) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Fmi2ValueReference,
+                _n: usize,
+                _order: *const Fmi2Integer,
+                _v: *mut f64,
+            ) -> Fmi2Status {
                 unsafe { x::get_real_output_derivatives::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(c: Fmi2Component, t: f64, h: f64, no_set_prior: Fmi2Boolean) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: Fmi2Component,
+                t: f64,
+                h: f64,
+                no_set_prior: Fmi2Boolean,
+            ) -> Fmi2Status {
                 unsafe { x::do_step::<M>(c, t, h, no_set_prior) }
             }
             #[unsafe(no_mangle)]
@@ -894,23 +1035,43 @@ macro_rules! export_fmu {
                 unsafe { x::cancel_step::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Status) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Status,
+            ) -> Fmi2Status {
                 unsafe { x::get_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut f64) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut f64,
+            ) -> Fmi2Status {
                 unsafe { x::get_real_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Integer) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Integer,
+            ) -> Fmi2Status {
                 unsafe { x::get_integer_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Boolean) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
                 unsafe { x::get_boolean_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2String,
+            ) -> Fmi2Status {
                 unsafe { x::get_string_status::<M>(c, k, v) }
             }
         }

@@ -180,7 +180,12 @@ impl<M: Model> Instance<M> {
     pub fn log_error(&self, f: Function, e: &CallError) {
         self.logger.log(
             e.status,
-            &format!("{}: {} [instance state: {}]", f.name(), e.message, self.state.name()),
+            &format!(
+                "{}: {} [instance state: {}]",
+                f.name(),
+                e.message,
+                self.state.name()
+            ),
         );
     }
 
@@ -202,7 +207,9 @@ impl<M: Model> Instance<M> {
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
         self.require(Function::SetupExperiment)?;
         if !start_time.is_finite() {
-            return Err(CallError::error(format!("startTime {start_time} is not finite")));
+            return Err(CallError::error(format!(
+                "startTime {start_time} is not finite"
+            )));
         }
         if let Some(stop) = stop_time
             && !(stop.is_finite() && stop >= start_time)
@@ -234,7 +241,10 @@ impl<M: Model> Instance<M> {
         self.state = State::StepComplete;
         self.logger.log(
             Status::Ok,
-            &format!("fmi2ExitInitializationMode: initialised at t = {}", self.time),
+            &format!(
+                "fmi2ExitInitializationMode: initialised at t = {}",
+                self.time
+            ),
         );
         Ok(())
     }
@@ -338,7 +348,11 @@ impl<M: Model> Instance<M> {
                 )));
             }
             let value = K::check(var, v).map_err(|why| {
-                CallError::error(format!("variable '{}' (vr {vr}, {}): {why}", var.name, K::TYPE))
+                CallError::error(format!(
+                    "variable '{}' (vr {vr}, {}): {why}",
+                    var.name,
+                    K::TYPE
+                ))
             })?;
             parameter_changed |= var.is_parameter();
             accepted.push((*vr as usize, value));
@@ -424,7 +438,9 @@ impl<M: Model> Instance<M> {
             Err(StepError::Rejected(why)) => Err(CallError::error(why)),
             Err(StepError::Failed(why)) => {
                 self.state = State::Error;
-                Err(CallError::error(format!("{why}; the instance is now in the Error state")))
+                Err(CallError::error(format!(
+                    "{why}; the instance is now in the Error state"
+                )))
             }
         }
     }
@@ -477,7 +493,11 @@ impl<M: Model> Instance<M> {
         } else {
             Err(CallError::error(format!(
                 "this FMU declares {}=\"false\"",
-                if serialize { "canSerializeFMUstate" } else { "canGetAndSetFMUstate" }
+                if serialize {
+                    "canSerializeFMUstate"
+                } else {
+                    "canGetAndSetFMUstate"
+                }
             )))
         }
     }
@@ -490,7 +510,11 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    fn store_snapshot(&mut self, existing: Option<SnapshotHandle>, s: Snapshot<M>) -> CallResult<SnapshotHandle> {
+    fn store_snapshot(
+        &mut self,
+        existing: Option<SnapshotHandle>,
+        s: Snapshot<M>,
+    ) -> CallResult<SnapshotHandle> {
         match existing {
             Some(handle) => {
                 let slot = self.snapshots.get_mut(&handle).ok_or_else(|| {
@@ -511,7 +535,10 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2GetFMUstate`: a new saved state, or `existing` updated in place.
-    pub fn get_fmu_state(&mut self, existing: Option<SnapshotHandle>) -> CallResult<SnapshotHandle> {
+    pub fn get_fmu_state(
+        &mut self,
+        existing: Option<SnapshotHandle>,
+    ) -> CallResult<SnapshotHandle> {
         self.require(Function::GetFmuState)?;
         self.require_state_capability(false)?;
         let s = self.capture();
@@ -567,7 +594,10 @@ impl<M: Model> Instance<M> {
         w.put_len(s.values.booleans.len());
         s.values.booleans.iter().for_each(|v| w.put_bool(*v));
         w.put_len(s.values.strings.len());
-        s.values.strings.iter().for_each(|v| w.put_bytes(v.as_bytes()));
+        s.values
+            .strings
+            .iter()
+            .for_each(|v| w.put_bytes(v.as_bytes()));
         let mut m = StateWriter::new();
         s.model.save(&mut m);
         w.put_bytes(&m.into_bytes());
@@ -591,7 +621,9 @@ impl<M: Model> Instance<M> {
         let description = M::description();
         let mut r = StateReader::with_checksum(bytes)?;
         if r.take(MAGIC.len(), "magic")? != MAGIC {
-            return Err(StateError("the bytes are not a serialized armc-fmi FMU state".into()));
+            return Err(StateError(
+                "the bytes are not a serialized armc-fmi FMU state".into(),
+            ));
         }
         let version = r.u32("format version")?;
         if version != FORMAT_VERSION {
@@ -614,8 +646,11 @@ impl<M: Model> Instance<M> {
             )));
         }
         let state_bits = r.u8("state")?;
-        let state = State::from_bits(state_bits)
-            .ok_or_else(|| StateError(format!("serialized FMU state has unknown state {state_bits}")))?;
+        let state = State::from_bits(state_bits).ok_or_else(|| {
+            StateError(format!(
+                "serialized FMU state has unknown state {state_bits}"
+            ))
+        })?;
         let time = r.f64("time")?;
         let start_time = r.f64("start time")?;
         let has_stop = r.bool("stop time flag")?;
@@ -635,8 +670,9 @@ impl<M: Model> Instance<M> {
         let strings = (0..description.strings.len())
             .map(|_| {
                 let b = r.bytes("String value")?;
-                let s = std::str::from_utf8(b)
-                    .map_err(|e| StateError(format!("serialized String value is not UTF-8: {e}")))?;
+                let s = std::str::from_utf8(b).map_err(|e| {
+                    StateError(format!("serialized String value is not UTF-8: {e}"))
+                })?;
                 Ok(crate::logging::to_c_string(s))
             })
             .collect::<Result<Vec<_>, StateError>>()?;
@@ -698,7 +734,10 @@ trait Kind {
     fn store(values: &mut Values, i: usize, v: Self::Stored);
 }
 
-fn check_range<T: PartialOrd + std::fmt::Display + Copy>(var: &Variable<T>, v: T) -> Result<T, String> {
+fn check_range<T: PartialOrd + std::fmt::Display + Copy>(
+    var: &Variable<T>,
+    v: T,
+) -> Result<T, String> {
     if let Some(min) = var.min
         && v < min
     {
@@ -774,13 +813,19 @@ impl Kind for BooleanKind {
         d.booleans
     }
     fn get(values: &Values, i: usize) -> Fmi2Boolean {
-        if values.booleans[i] { FMI2_TRUE } else { FMI2_FALSE }
+        if values.booleans[i] {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        }
     }
     fn check(_var: &Variable<bool>, v: &Fmi2Boolean) -> Result<bool, String> {
         match *v {
             FMI2_TRUE => Ok(true),
             FMI2_FALSE => Ok(false),
-            other => Err(format!("value {other} is neither fmi2True (1) nor fmi2False (0)")),
+            other => Err(format!(
+                "value {other} is neither fmi2True (1) nor fmi2False (0)"
+            )),
         }
     }
     fn store(values: &mut Values, i: usize, v: bool) {

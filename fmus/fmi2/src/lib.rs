@@ -22,8 +22,8 @@ pub mod uri;
 pub mod values;
 
 pub use description::{
-    BooleanRef, Capabilities, Causality, Initial, IntegerRef, ModelDescription, RealRef,
-    StringRef, Variability, Variable,
+    BooleanRef, Capabilities, Causality, Initial, IntegerRef, ModelDescription, RealRef, StringRef,
+    Variability, Variable,
 };
 pub use instance::{CallError, CallResult, Instance};
 pub use model::{Environment, Model, Phase, StepError};

@@ -97,7 +97,8 @@ impl Logger {
         if matches!(category, Category::StatusError | Category::StatusFatal) {
             return true;
         }
-        self.logging_on && (self.category_enabled(category.name()) || self.category_enabled("logAll"))
+        self.logging_on
+            && (self.category_enabled(category.name()) || self.category_enabled("logAll"))
     }
 
     fn category_enabled(&self, name: &str) -> bool {
@@ -109,7 +110,11 @@ impl Logger {
 
     /// `fmi2SetDebugLogging`: with no categories, `logging_on` applies to all of
     /// them; otherwise to the named ones, each of which must be declared.
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<(), String> {
         let mut indices = Vec::with_capacity(categories.len());
         for name in categories {
             match self.categories.iter().position(|c| c == name) {
@@ -179,7 +184,8 @@ mod tests {
         assert!(!l.is_enabled(Category::Events));
         l.set_debug_logging(true, &[]).unwrap();
         assert!(l.is_enabled(Category::Events));
-        l.set_debug_logging(false, &["logEvents", "logAll"]).unwrap();
+        l.set_debug_logging(false, &["logEvents", "logAll"])
+            .unwrap();
         l.logging_on = true;
         assert!(!l.is_enabled(Category::Events));
         assert!(l.is_enabled(Category::StatusWarning));
@@ -188,7 +194,9 @@ mod tests {
     #[test]
     fn unknown_category_is_rejected_and_changes_nothing() {
         let mut l = Logger::new(None, std::ptr::null_mut(), "i", CATEGORIES, true);
-        let e = l.set_debug_logging(false, &["logEvents", "nope"]).unwrap_err();
+        let e = l
+            .set_debug_logging(false, &["logEvents", "nope"])
+            .unwrap_err();
         assert!(e.contains("'nope'"), "{e}");
         assert!(l.logging_on());
         assert!(l.is_enabled(Category::Events));

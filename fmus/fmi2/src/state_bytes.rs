@@ -187,7 +187,9 @@ impl<'a> StateReader<'a> {
         match self.u8(what)? {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(StateError(format!("serialized FMU state: {what} is {b}, not a boolean"))),
+            b => Err(StateError(format!(
+                "serialized FMU state: {what} is {b}, not a boolean"
+            ))),
         }
     }
 
@@ -271,7 +273,12 @@ mod tests {
         w.put_u32(7);
         let mut bytes = w.finish_with_checksum();
         bytes[0] ^= 1;
-        assert!(StateReader::with_checksum(&bytes).unwrap_err().0.contains("corrupt"));
+        assert!(
+            StateReader::with_checksum(&bytes)
+                .unwrap_err()
+                .0
+                .contains("corrupt")
+        );
         let mut r = StateReader::new(&[1, 2]);
         assert!(r.u32("x").unwrap_err().0.contains("truncated"));
     }

@@ -175,7 +175,11 @@ mod tests {
 
     #[test]
     fn cancel_step_is_never_allowed() {
-        assert!(ALL_STATES.iter().all(|s| !Function::CancelStep.allowed_in(*s)));
+        assert!(
+            ALL_STATES
+                .iter()
+                .all(|s| !Function::CancelStep.allowed_in(*s))
+        );
         assert!(Function::CancelStep.allowed_states().contains("never"));
     }
 }

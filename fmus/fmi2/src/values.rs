@@ -20,9 +20,21 @@ impl Values {
     /// The start values of `description` (0, false or "" where none is declared).
     pub fn start(description: &ModelDescription) -> Values {
         Values {
-            reals: description.reals.iter().map(|v| v.start.unwrap_or(0.0)).collect(),
-            integers: description.integers.iter().map(|v| v.start.unwrap_or(0)).collect(),
-            booleans: description.booleans.iter().map(|v| v.start.unwrap_or(false)).collect(),
+            reals: description
+                .reals
+                .iter()
+                .map(|v| v.start.unwrap_or(0.0))
+                .collect(),
+            integers: description
+                .integers
+                .iter()
+                .map(|v| v.start.unwrap_or(0))
+                .collect(),
+            booleans: description
+                .booleans
+                .iter()
+                .map(|v| v.start.unwrap_or(false))
+                .collect(),
             strings: description
                 .strings
                 .iter()

@@ -15,14 +15,17 @@ pub fn zip_bytes(entries: &Entries) -> Result<Vec<u8>, String> {
     let mut w = ZipWriter::new(Cursor::new(Vec::new()));
     for (name, (bytes, executable)) in entries {
         if name.contains('\\') || name.starts_with('/') {
-            return Err(format!("archive entry '{name}' must be a relative path with forward slashes"));
+            return Err(format!(
+                "archive entry '{name}' must be a relative path with forward slashes"
+            ));
         }
         let options = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
             .compression_level(Some(9))
             .last_modified_time(DateTime::default())
             .unix_permissions(if *executable { 0o755 } else { 0o644 });
-        w.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
+        w.start_file(name.as_str(), options)
+            .map_err(|e| format!("{name}: {e}"))?;
         w.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
     }
     Ok(w.finish().map_err(|e| e.to_string())?.into_inner())
@@ -42,7 +45,7 @@ mod tests {
         assert_eq!(one, two);
         let mut z = zip::ZipArchive::new(Cursor::new(one)).unwrap();
         assert_eq!(z.len(), 2);
-        assert_eq!(z.by_index(0).unwrap().name(), "a/x.so");
+        assert_eq!(z.by_index(0).unwrap().name().unwrap(), "a/x.so");
     }
 
     #[test]

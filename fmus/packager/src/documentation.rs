@@ -36,10 +36,16 @@ code,pre{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{name}</h1>\n"
         "<p>FMI 2.0 Co-Simulation; model identifier <code>{}</code>; GUID <code>{}</code>{}.</p>",
         escape(&md.model_identifier),
         escape(&md.guid),
-        md.version.as_deref().map(|v| format!("; version {}", escape(v))).unwrap_or_default()
+        md.version
+            .as_deref()
+            .map(|v| format!("; version {}", escape(v)))
+            .unwrap_or_default()
     );
     out.push_str(model_html);
-    let _ = writeln!(out, "\n<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>initial</th><th>start</th><th>min</th><th>max</th><th>unit</th><th>meaning</th></tr>");
+    let _ = writeln!(
+        out,
+        "\n<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>initial</th><th>start</th><th>min</th><th>max</th><th>unit</th><th>meaning</th></tr>"
+    );
     for v in &md.variables {
         let _ = writeln!(
             out,
@@ -59,7 +65,12 @@ code,pre{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{name}</h1>\n"
     }
     let _ = writeln!(out, "</table>\n<h2>Capabilities</h2>\n<table>");
     for (k, v) in &md.co_simulation {
-        let _ = writeln!(out, "<tr><td><code>{}</code></td><td>{}</td></tr>", escape(k), escape(v));
+        let _ = writeln!(
+            out,
+            "<tr><td><code>{}</code></td><td>{}</td></tr>",
+            escape(k),
+            escape(v)
+        );
     }
     let _ = writeln!(out, "</table>");
     if let Some(de) = &md.default_experiment {

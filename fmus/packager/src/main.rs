@@ -62,7 +62,11 @@ fn package(root: &Path, lib_dir: &Path, out_dir: &Path, model: &str) -> Result<P
     let xml_path = root.join("modeldescriptions").join(format!("{model}.xml"));
     let md = armc_fmi2_xml::read(&xml_path)?;
     if md.model_name != model {
-        return Err(format!("{}: modelName is '{}', not '{model}'", xml_path.display(), md.model_name));
+        return Err(format!(
+            "{}: modelName is '{}', not '{model}'",
+            xml_path.display(),
+            md.model_name
+        ));
     }
     let crate_dir = root.join("fmus").join(snake(model).replace('_', "-"));
     let lib = lib_dir.join(format!("lib{}.so", snake(&md.model_identifier)));
@@ -73,11 +77,17 @@ fn package(root: &Path, lib_dir: &Path, out_dir: &Path, model: &str) -> Result<P
     entries.insert("modelDescription.xml".into(), (read(&xml_path)?, false));
     entries.insert(
         format!("binaries/linux64/{}.so", md.model_identifier),
-        (read(&lib).map_err(|e| format!("{e} (build the crate in release mode first)"))?, true),
+        (
+            read(&lib).map_err(|e| format!("{e} (build the crate in release mode first)"))?,
+            true,
+        ),
     );
     entries.insert(
         "documentation/index.html".into(),
-        (documentation::index_html(&md, &doc_html).into_bytes(), false),
+        (
+            documentation::index_html(&md, &doc_html).into_bytes(),
+            false,
+        ),
     );
     let resources = crate_dir.join("resources");
     if resources.is_dir() {
@@ -95,7 +105,11 @@ fn run(args: &[String]) -> Result<(), String> {
     let (mut root, mut lib_dir, mut out_dir, mut models) = (None, None, None, Vec::new());
     let mut it = args.iter();
     while let Some(a) = it.next() {
-        let mut value = || it.next().cloned().ok_or_else(|| format!("{a} needs a value; {usage}"));
+        let mut value = || {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{a} needs a value; {usage}"))
+        };
         match a.as_str() {
             "--root" => root = Some(PathBuf::from(value()?)),
             "--lib-dir" => lib_dir = Some(PathBuf::from(value()?)),

@@ -11,7 +11,9 @@ use nalgebra::{Complex, SMatrix};
 use crate::transfer_function::TransferFunction;
 
 fn poly(c: &[f64], s: Complex<f64>) -> Complex<f64> {
-    c.iter().rev().fold(Complex::new(0.0, 0.0), |acc, a| acc * s + a)
+    c.iter()
+        .rev()
+        .fold(Complex::new(0.0, 0.0), |acc, a| acc * s + a)
 }
 
 struct Fractions {
@@ -55,13 +57,23 @@ fn fractions(g: &TransferFunction) -> Fractions {
 /// y(t) for a unit torque step applied at t = 0 from rest.
 pub fn step_response(g: &TransferFunction, t: f64) -> f64 {
     let f = fractions(g);
-    let modes: Complex<f64> = f.poles.iter().zip(&f.residues).map(|(p, r)| r * (p * t).exp()).sum();
+    let modes: Complex<f64> = f
+        .poles
+        .iter()
+        .zip(&f.residues)
+        .map(|(p, r)| r * (p * t).exp())
+        .sum();
     f.taylor[0] * t * t / 2.0 + f.taylor[1] * t + f.taylor[2] + modes.re
 }
 
 /// dy/dt for a unit torque step (the impulse response of G integrated once less).
 pub fn step_velocity(g: &TransferFunction, t: f64) -> f64 {
     let f = fractions(g);
-    let modes: Complex<f64> = f.poles.iter().zip(&f.residues).map(|(p, r)| r * p * (p * t).exp()).sum();
+    let modes: Complex<f64> = f
+        .poles
+        .iter()
+        .zip(&f.residues)
+        .map(|(p, r)| r * p * (p * t).exp())
+        .sum();
     f.taylor[0] * t + f.taylor[1] + modes.re
 }

@@ -16,8 +16,11 @@ pub struct PhantomPlant {
     plant: Option<Plant>,
 }
 
-const INITIAL_POSITIONS: [armc_fmi2::RealRef; 3] =
-    [vr::INITIALPOSITION1, vr::INITIALPOSITION2, vr::INITIALPOSITION3];
+const INITIAL_POSITIONS: [armc_fmi2::RealRef; 3] = [
+    vr::INITIALPOSITION1,
+    vr::INITIALPOSITION2,
+    vr::INITIALPOSITION3,
+];
 const TORQUES: [armc_fmi2::RealRef; 3] = [vr::TORQUE1, vr::TORQUE2, vr::TORQUE3];
 const POSITIONS: [armc_fmi2::RealRef; 3] = [vr::POSITION1, vr::POSITION2, vr::POSITION3];
 const VELOCITIES: [armc_fmi2::RealRef; 3] = [vr::VELOCITY1, vr::VELOCITY2, vr::VELOCITY3];
@@ -81,7 +84,9 @@ impl Model for PhantomPlant {
         self.plant = if r.bool("plant initialised")? {
             let h = r.f64("internal step")?;
             if !(h.is_finite() && h > 0.0) {
-                return Err(StateError(format!("serialized internal step {h} is not positive")));
+                return Err(StateError(format!(
+                    "serialized internal step {h} is not positive"
+                )));
             }
             // Rebuilding Φ, Γ from h is deterministic: the same bits as before.
             let mut p = Plant::new(h, [0.0; 3]);

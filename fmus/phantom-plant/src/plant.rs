@@ -71,7 +71,11 @@ impl Plant {
     /// Restores a state from [`Plant::state`]'s layout.
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
         if s.len() != 3 * N {
-            return Err(format!("plant state has {} values, expected {}", s.len(), 3 * N));
+            return Err(format!(
+                "plant state has {} values, expected {}",
+                s.len(),
+                3 * N
+            ));
         }
         for (i, x) in self.x.iter_mut().enumerate() {
             *x = SVector::<f64, N>::from_column_slice(&s[i * N..(i + 1) * N]);
@@ -95,7 +99,10 @@ mod tests {
 
     fn rel_err(got: &[f64], want: &[f64]) -> f64 {
         let scale = want.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        got.iter().zip(want).fold(0.0_f64, |m, (g, w)| m.max((g - w).abs())) / scale
+        got.iter()
+            .zip(want)
+            .fold(0.0_f64, |m, (g, w)| m.max((g - w).abs()))
+            / scale
     }
 
     /// Exact ZOH sampling reproduces the continuous step response at the sample
@@ -132,7 +139,9 @@ mod tests {
     fn sine_response_matches_superposed_continuous_steps() {
         let f = 2.0; // Hz, the heartbeat's fundamental (dissertation 2.2)
         let n = 800;
-        let u: Vec<f64> = (0..n).map(|k| 10.0 * (2.0 * std::f64::consts::PI * f * k as f64 * H).sin()).collect();
+        let u: Vec<f64> = (0..n)
+            .map(|k| 10.0 * (2.0 * std::f64::consts::PI * f * k as f64 * H).sin())
+            .collect();
         for (i, g) in [G1, G2, G3].iter().enumerate() {
             let mut p = Plant::new(H, [0.0; 3]);
             let mut got = Vec::with_capacity(n);
@@ -215,7 +224,11 @@ mod tests {
         let v2 = p.velocities();
         for (i, g) in [G1, G2, G3].iter().enumerate() {
             let a = (v2[i] - v1[i]) / dt;
-            assert!((a / g.rigid_body_gain() - 1.0).abs() < 1e-9, "axis {}: {a}", i + 1);
+            assert!(
+                (a / g.rigid_body_gain() - 1.0).abs() < 1e-9,
+                "axis {}: {a}",
+                i + 1
+            );
         }
     }
 }

@@ -1,0 +1,79 @@
+"""Every packaged FMU, checked by an independent tool (fmpy): the archive and
+its model description validate, the binary exports exactly the 34 FMI 2.0 CS
+functions, the default experiment runs as Co-Simulation, and the packaging is
+reproducible."""
+
+import hashlib
+import os
+import pathlib
+import subprocess
+import tempfile
+import zipfile
+
+import fmpy
+from fmpy.validation import validate_fmu
+from fmpy.model_description import read_model_description
+
+from conftest import ROOT
+
+# FMI 2.0 standard, section 2.1 and 4.2: the common and Co-Simulation functions.
+FMI2_CS_FUNCTIONS = {
+    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
+    "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal",
+    "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger",
+    "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate",
+    "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus",
+    "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+}
+
+
+def test_fmpy_validate_finds_no_problems(fmu):
+    assert validate_fmu(str(fmu)) == []
+
+
+def test_archive_layout(fmu):
+    md = read_model_description(str(fmu))
+    ident = md.coSimulation.modelIdentifier
+    with zipfile.ZipFile(fmu) as z:
+        names = z.namelist()
+        assert "modelDescription.xml" in names
+        assert f"binaries/linux64/{ident}.so" in names
+        assert "documentation/index.html" in names
+        assert not any("\\" in n for n in names)
+        doc = z.read("documentation/index.html").decode()
+    for v in md.modelVariables:
+        assert f"<code>{v.name}</code>" in doc, f"{v.name} undocumented"
+
+
+def test_exports_exactly_the_fmi2_cs_functions(fmu):
+    md = read_model_description(str(fmu))
+    with tempfile.TemporaryDirectory() as d:
+        with zipfile.ZipFile(fmu) as z:
+            so = z.extract(f"binaries/linux64/{md.coSimulation.modelIdentifier}.so", d)
+        out = subprocess.run(["nm", "-D", "--defined-only", so], check=True, capture_output=True, text=True)
+    symbols = {line.split()[2] for line in out.stdout.splitlines() if len(line.split()) == 3}
+    assert symbols == FMI2_CS_FUNCTIONS
+
+
+def test_default_experiment_runs_as_co_simulation(fmu):
+    md = read_model_description(str(fmu))
+    result = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation")
+    assert result["time"][-1] == float(md.defaultExperiment.stopTime)
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    for name in outputs:
+        assert all(abs(x) < 1e300 for x in result[name]), name
+
+
+def test_packaging_is_reproducible(fmu):
+    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    with tempfile.TemporaryDirectory() as d:
+        subprocess.run(
+            [str(target / "release" / "fmu-package"), "--root", str(ROOT),
+             "--lib-dir", str(target / "release"), "--out-dir", d, fmu.stem],
+            check=True, capture_output=True,
+        )
+        again = pathlib.Path(d) / fmu.name
+        assert hashlib.sha256(again.read_bytes()).hexdigest() == hashlib.sha256(fmu.read_bytes()).hexdigest()
