@@ -90,11 +90,8 @@ fn parse(bytes: &[u8]) -> Result<Vec<Annotation>, String> {
     let (mut sample, mut i) = (0u64, 0usize);
     // Fields set by NUM and CHN persist to later annotations (annot(5)).
     let (mut num, mut chan) = (0i8, 0u8);
-    loop {
-        let Some(w) = word(i) else {
-            // Files may end without the 0-word terminator.
-            break;
-        };
+    // Files may end without the 0-word terminator.
+    while let Some(w) = word(i) {
         i += 2;
         let (code, interval) = (w >> 10, w & 0x3ff);
         match code {

@@ -172,7 +172,7 @@ pub fn decode(bytes: &[u8], format: u32, n_signals: usize) -> Result<Vec<Vec<i32
             out.iter_mut().for_each(|s| s.truncate(full));
         }
         16 => {
-            if bytes.len() % (2 * n_signals) != 0 {
+            if !bytes.len().is_multiple_of(2 * n_signals) {
                 return Err(format!(
                     "{} bytes are not whole frames of {n_signals} 16-bit samples",
                     bytes.len()
