@@ -109,7 +109,7 @@ impl Model for Counter {
     fn instantiate(_env: &Environment) -> Result<Self, String> {
         Ok(Counter::default())
     }
-    fn configure(&mut self, v: &Values, phase: Phase) -> Result<(), String> {
+    fn configure(&mut self, v: &Values, phase: Phase, _time: f64) -> Result<(), String> {
         if phase == Phase::Initialization {
             self.x = 0.0;
             self.count = 0;

@@ -26,6 +26,33 @@ impl Element {
             .map(|(_, v)| v.as_str())
     }
 
+    /// The name without its namespace prefix (`ssd:System` → `System`).
+    pub fn local_name(&self) -> &str {
+        self.name.rsplit(':').next().unwrap_or(&self.name)
+    }
+
+    /// The first child whose local name is `name`, whatever its prefix.
+    pub fn child_local(&self, name: &str) -> Option<&Element> {
+        self.children.iter().find(|c| c.local_name() == name)
+    }
+
+    /// All children whose local name is `name`.
+    pub fn children_local<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
+        self.children.iter().filter(move |c| c.local_name() == name)
+    }
+
+    /// All descendants (depth first) whose local name is `name`.
+    pub fn descendants_local<'a>(&'a self, name: &'a str) -> Vec<&'a Element> {
+        let mut out = Vec::new();
+        for c in &self.children {
+            if c.local_name() == name {
+                out.push(c);
+            }
+            out.extend(c.descendants_local(name));
+        }
+        out
+    }
+
     /// The first child named `name`.
     pub fn child(&self, name: &str) -> Option<&Element> {
         self.children.iter().find(|c| c.name == name)

@@ -20,6 +20,13 @@ pub fn read(path: &Path) -> Result<ModelDescription, String> {
     ModelDescription::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// Reads any FMI 2.0 Co-Simulation model description at `path`, without the
+/// layer's conventions (see [`ModelDescription::parse_fmi`]).
+pub fn read_fmi(path: &Path) -> Result<ModelDescription, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    ModelDescription::parse_fmi(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
 /// For an FMU crate's `build.rs`: generates `$OUT_DIR/model_description.rs`
 /// from the XML at `xml` (relative to the crate's manifest directory), for
 /// `include!(concat!(env!("OUT_DIR"), "/model_description.rs"))`. A bad XML

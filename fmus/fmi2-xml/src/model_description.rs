@@ -128,12 +128,35 @@ impl ModelDescription {
         v
     }
 
-    /// Parses and checks `text`; the error names the element, line and rule.
+    /// Parses and checks `text` against the FMI rules and this layer's
+    /// conventions (for our own FMUs); the error names the element, line and rule.
     pub fn parse(text: &str) -> Result<ModelDescription, String> {
         let root = dom::parse(text)?;
-        let md = from_root(&root)?;
+        let md = from_root(&root, true)?;
         md.check()?;
         Ok(md)
+    }
+
+    /// Parses any FMI 2.0 Co-Simulation description (for importing third-party
+    /// FMUs): no layer conventions, `<ModelExchange>` may stand beside
+    /// `<CoSimulation>`, Enumerations read as Integers.
+    pub fn parse_fmi(text: &str) -> Result<ModelDescription, String> {
+        from_root(&dom::parse(text)?, false)
+    }
+
+    /// The variable named `name`.
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The direct feedthrough of output `v` (1-based indices of the variables it
+    /// depends on), from `<ModelStructure><Outputs>`; `None` means "may depend
+    /// on every input" (no dependencies attribute, or not listed).
+    pub fn output_dependencies(&self, v: &ScalarVariable) -> Option<&[usize]> {
+        self.outputs
+            .iter()
+            .find(|u| u.index == v.index)
+            .and_then(|u| u.dependencies.as_deref())
     }
 
     fn check(&self) -> Result<(), String> {
@@ -381,7 +404,7 @@ fn unknowns(parent: Option<&Element>) -> Result<Vec<Unknown>, String> {
         .collect()
 }
 
-fn from_root(root: &Element) -> Result<ModelDescription, String> {
+fn from_root(root: &Element, strict: bool) -> Result<ModelDescription, String> {
     if root.name != "fmiModelDescription" {
         return Err(format!(
             "the root element is <{}>, not <fmiModelDescription>",
@@ -394,7 +417,7 @@ fn from_root(root: &Element) -> Result<ModelDescription, String> {
             "fmiVersion is '{fmi_version}'; this layer implements FMI 2.0"
         ));
     }
-    if root.child("ModelExchange").is_some() {
+    if strict && root.child("ModelExchange").is_some() {
         return Err(
             "<ModelExchange> is declared, but the layer implements Co-Simulation only".into(),
         );
@@ -483,6 +506,7 @@ fn from_root(root: &Element) -> Result<ModelDescription, String> {
             "Integer" => VarType::Integer,
             "Boolean" => VarType::Boolean,
             "String" => VarType::String,
+            "Enumeration" if !strict => VarType::Integer,
             other => return Err(at(&format!("type <{other}> is not supported by the layer"))),
         };
         variables.push(ScalarVariable {

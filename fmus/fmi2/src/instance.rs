@@ -283,7 +283,7 @@ impl<M: Model> Instance<M> {
                 _ => Phase::Stepping,
             };
             self.model
-                .configure(&self.values, phase)
+                .configure(&self.values, phase, self.time)
                 .map_err(CallError::error)?;
             self.reconfigure = false;
             self.dirty = true;

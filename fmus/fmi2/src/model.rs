@@ -54,8 +54,9 @@ pub trait Model: Clone + Sized + 'static {
     fn instantiate(env: &Environment) -> Result<Self, String>;
 
     /// Takes up parameter values: on every change in Initialization mode, on
-    /// leaving it, and after a tunable parameter changed while stepping.
-    fn configure(&mut self, values: &Values, phase: Phase) -> Result<(), String>;
+    /// leaving it, and after a tunable parameter changed while stepping. `time`
+    /// is the instance's current time (the start time in Initialization).
+    fn configure(&mut self, values: &Values, phase: Phase, time: f64) -> Result<(), String>;
 
     /// Writes every output and calculated value from the current state and inputs.
     fn calculate_values(&self, values: &mut Values);

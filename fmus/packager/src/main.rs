@@ -9,7 +9,9 @@
 //! cdylib), `ROOT/fmus/<model in kebab case>/doc/model.html` and, where present,
 //! that crate's `resources/` directory, and writes `OUT_DIR/MODEL.fmu` with
 //! `modelDescription.xml`, `binaries/linux64/<model_identifier>.so`,
-//! `documentation/index.html` and `resources/…`.
+//! `documentation/index.html` and `resources/…`. `ROOT` is the directory that
+//! holds `modeldescriptions/` and `fmus/` (the workspace, or `tests` for the
+//! test FMUs).
 
 mod archive;
 mod documentation;

@@ -36,7 +36,7 @@ impl Model for PhantomPlant {
         Ok(PhantomPlant::default())
     }
 
-    fn configure(&mut self, values: &Values, phase: Phase) -> Result<(), String> {
+    fn configure(&mut self, values: &Values, phase: Phase, _time: f64) -> Result<(), String> {
         // All parameters are fixed: they only act in Initialization.
         if phase == Phase::Initialization {
             let y0 = INITIAL_POSITIONS.map(|r| values[r]);

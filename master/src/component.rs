@@ -1,0 +1,262 @@
+//! A component: an FMU unpacked by the fmi crate and one Co-Simulation instance
+//! of it. Every FMI call goes through [`Component::call`], which names the
+//! component, the call and the simulation time when it fails, adds what the
+//! FMU logged, and, when profiling, times it.
+
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+use armc_fmi2_xml::{ModelDescription, ScalarVariable, VarType};
+use fmi::fmi2::Fmi2Error;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{Common, InstanceCS};
+use fmi::traits::FmiImport;
+
+use crate::error::MasterError;
+use crate::fmu_log;
+
+/// An unpacked FMU and its model description.
+#[derive(Debug)]
+pub struct LoadedFmu {
+    /// The fmi crate's import; it owns the unpacked directory, so it must
+    /// outlive every instance (NOTES section 3).
+    pub import: Fmi2Import,
+    /// The description, read without our layer's conventions.
+    pub md: ModelDescription,
+    /// The `.fmu` file.
+    pub path: PathBuf,
+}
+
+/// Unpacks and reads the FMU at `path`.
+pub fn load_fmu(path: &Path, component: &str) -> Result<LoadedFmu, MasterError> {
+    if !path.is_file() {
+        return Err(MasterError::component(
+            component,
+            format!("FMU {} does not exist", path.display()),
+        ));
+    }
+    let import: Fmi2Import = fmi::import::from_path(path).map_err(|e| {
+        MasterError::component(
+            component,
+            format!("cannot load FMU {}: {e}", path.display()),
+        )
+    })?;
+    let md = armc_fmi2_xml::read_fmi(&import.archive_path().join("modelDescription.xml"))
+        .map_err(|e| MasterError::component(component, format!("FMU {}: {e}", path.display())))?;
+    Ok(LoadedFmu {
+        import,
+        md,
+        path: path.to_owned(),
+    })
+}
+
+/// Time spent inside one component's FMI calls.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Profile {
+    /// Total time in FMI calls.
+    pub time: Duration,
+    /// Number of FMI calls.
+    pub calls: u64,
+}
+
+/// One instance in a system.
+pub struct Component {
+    /// The component name of the system.
+    pub name: String,
+    /// The instance name given to the FMU (unique in the process).
+    pub instance_name: String,
+    // Declared before `fmu`: fields drop in order, so the instance is freed
+    // before the import deletes its unpacked directory.
+    inst: InstanceCS,
+    /// The FMU.
+    pub fmu: Rc<LoadedFmu>,
+    /// Communicates every `step_factor` base steps.
+    pub step_factor: u64,
+    /// Time in FMI calls, when profiling.
+    pub profile: Option<Profile>,
+}
+
+impl Component {
+    /// Instantiates `fmu` as component `name`.
+    pub fn new(
+        name: &str,
+        instance_name: &str,
+        fmu: Rc<LoadedFmu>,
+        step_factor: u64,
+        profile: bool,
+    ) -> Result<Component, MasterError> {
+        let inst = fmu
+            .import
+            .instantiate_cs(instance_name, false, true)
+            .map_err(|e| {
+                let said = fmu_log::take(instance_name);
+                MasterError::fmi(
+                    name,
+                    "fmi2Instantiate",
+                    0.0,
+                    with_log(&e.to_string(), &said),
+                )
+            })?;
+        Ok(Component {
+            name: name.to_owned(),
+            instance_name: instance_name.to_owned(),
+            inst,
+            fmu,
+            step_factor,
+            profile: profile.then(Profile::default),
+        })
+    }
+
+    /// Runs one FMI call; a failure names the component, `call` and `t`.
+    pub fn call<T>(
+        &mut self,
+        call: &str,
+        t: f64,
+        f: impl FnOnce(&mut InstanceCS) -> Result<T, Fmi2Error>,
+    ) -> Result<T, MasterError> {
+        let start = self.profile.map(|_| Instant::now());
+        let r = f(&mut self.inst);
+        if let (Some(p), Some(s)) = (self.profile.as_mut(), start) {
+            p.time += s.elapsed();
+            p.calls += 1;
+        }
+        r.map_err(|e| {
+            let said = fmu_log::take(&self.instance_name);
+            MasterError::fmi(
+                &self.name,
+                call,
+                t,
+                with_log(&format!("returned {e}"), &said),
+            )
+        })
+    }
+
+    /// The variable `name`, or an error listing what there is.
+    pub fn variable(&self, name: &str) -> Result<&ScalarVariable, MasterError> {
+        self.fmu.md.variable(name).ok_or_else(|| {
+            let mut names: Vec<&str> = self
+                .fmu
+                .md
+                .variables
+                .iter()
+                .map(|v| v.name.as_str())
+                .collect();
+            names.truncate(40);
+            MasterError::component(
+                &self.name,
+                format!(
+                    "FMU {} has no variable '{name}' (it has: {})",
+                    self.fmu.md.model_name,
+                    names.join(", ")
+                ),
+            )
+        })
+    }
+
+    /// Sets variable `v` from `text`, parsed as its type.
+    pub fn set_text(&mut self, v: &ScalarVariable, text: &str, t: f64) -> Result<(), MasterError> {
+        let bad = |what: &str| {
+            MasterError::component(
+                &self.name,
+                format!(
+                    "value '{text}' for {} '{}' is not {what}",
+                    v.var_type.name(),
+                    v.name
+                ),
+            )
+        };
+        let vr = [v.value_reference];
+        match v.var_type {
+            VarType::Real => {
+                let x: f64 = text.trim().parse().map_err(|_| bad("a number"))?;
+                self.call("fmi2SetReal", t, |i| i.set_real(&vr, &[x]).map(drop))
+            }
+            VarType::Integer => {
+                let x: i32 = text.trim().parse().map_err(|_| bad("a 32-bit integer"))?;
+                self.call("fmi2SetInteger", t, |i| i.set_integer(&vr, &[x]).map(drop))
+            }
+            VarType::Boolean => {
+                let x = match text.trim() {
+                    "true" | "1" => 1,
+                    "false" | "0" => 0,
+                    _ => return Err(bad("true, false, 1 or 0")),
+                };
+                self.call("fmi2SetBoolean", t, |i| i.set_boolean(&vr, &[x]).map(drop))
+            }
+            VarType::String => {
+                let s = std::ffi::CString::new(text).map_err(|_| bad("a string without NUL"))?;
+                self.call("fmi2SetString", t, |i| i.set_string(&vr, &[s]))
+            }
+        }
+    }
+
+    /// Sets values of one type, converting from the master's f64 signals.
+    pub fn set_values(
+        &mut self,
+        ty: VarType,
+        vrs: &[u32],
+        values: &[f64],
+        t: f64,
+    ) -> Result<(), MasterError> {
+        match ty {
+            VarType::Real => self.call("fmi2SetReal", t, |i| i.set_real(vrs, values).map(drop)),
+            VarType::Integer => {
+                let v: Vec<i32> = values.iter().map(|x| *x as i32).collect();
+                self.call("fmi2SetInteger", t, |i| i.set_integer(vrs, &v).map(drop))
+            }
+            VarType::Boolean => {
+                let v: Vec<i32> = values.iter().map(|x| i32::from(*x != 0.0)).collect();
+                self.call("fmi2SetBoolean", t, |i| i.set_boolean(vrs, &v).map(drop))
+            }
+            VarType::String => Err(MasterError::component(
+                &self.name,
+                "String signals cannot be connected",
+            )),
+        }
+    }
+
+    /// Gets values of one type as f64 into `out` (same length as `vrs`).
+    pub fn get_values(
+        &mut self,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [f64],
+        t: f64,
+    ) -> Result<(), MasterError> {
+        match ty {
+            VarType::Real => self.call("fmi2GetReal", t, |i| i.get_real(vrs, out).map(drop)),
+            VarType::Integer | VarType::Boolean => {
+                let mut v = vec![0i32; vrs.len()];
+                if ty == VarType::Integer {
+                    self.call("fmi2GetInteger", t, |i| {
+                        i.get_integer(vrs, &mut v).map(drop)
+                    })?;
+                } else {
+                    self.call("fmi2GetBoolean", t, |i| {
+                        i.get_boolean(vrs, &mut v).map(drop)
+                    })?;
+                }
+                out.iter_mut().zip(v).for_each(|(o, x)| *o = f64::from(x));
+                Ok(())
+            }
+            VarType::String => Err(MasterError::component(
+                &self.name,
+                "String signals cannot be recorded",
+            )),
+        }
+    }
+
+    /// Terminates the instance (at the end of a run).
+    pub fn terminate(&mut self, t: f64) -> Result<(), MasterError> {
+        self.call("fmi2Terminate", t, |i| Common::terminate(i).map(drop))
+    }
+}
+
+fn with_log(status: &str, said: &[String]) -> String {
+    if said.is_empty() {
+        status.to_owned()
+    } else {
+        format!("{status}; the FMU said: {}", said.join(" | "))
+    }
+}

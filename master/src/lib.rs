@@ -1,0 +1,25 @@
+//! # armc-master
+//!
+//! A co-simulation master for FMI 2.0 Co-Simulation FMUs. It knows only FMI
+//! and SSP, never the models: systems are SSP 1.0 (`.ssp`, `.ssd` or a
+//! directory), FMUs are loaded with the `fmi` crate, stepping is fixed-step
+//! Gauss-Seidel in direct-feedthrough order (or Jacobi), multi-rate by
+//! per-component step factors, and every failure names the component, the
+//! FMI call and the simulation time, keeping the results written so far.
+
+pub mod component;
+pub mod error;
+pub mod file_inputs;
+pub mod fmu_log;
+pub mod info;
+pub mod plan;
+pub mod plot;
+pub mod results;
+pub mod simulation;
+pub mod ssp;
+pub mod sweep;
+
+pub use error::MasterError;
+pub use plan::Mode;
+pub use simulation::{Assignment, Outcome, RunOptions, Summary, run};
+pub use ssp::{SystemSpec, load};

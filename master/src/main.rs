@@ -1,0 +1,208 @@
+//! `armc`: run, sweep, inspect and plot co-simulations of FMI 2.0 CS FMUs.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use armc_master::plan::Mode;
+use armc_master::simulation::{Assignment, RunOptions};
+use armc_master::sweep::{self, Axis};
+use armc_master::{MasterError, info, plot, ssp};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+#[derive(Parser)]
+#[command(
+    name = "armc",
+    version,
+    about = "Co-simulation master for FMI 2.0 Co-Simulation FMUs described by SSP 1.0 systems"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ModeArg {
+    GaussSeidel,
+    Jacobi,
+}
+
+#[derive(Args)]
+struct Common {
+    /// The system: an .ssp archive, an .ssd file, or a directory with SystemStructure.ssd
+    system: PathBuf,
+    /// Stop time (s); default: the system's DefaultExperiment
+    #[arg(long)]
+    stop_time: Option<f64>,
+    /// Base communication step (s); default: the system's annotation
+    #[arg(long)]
+    step: Option<f64>,
+    /// Drive an input from a file: component.variable=PATH[#COLUMN|#CHANNEL][,hold|,linear]
+    #[arg(long = "input", value_name = "C.V=FILE")]
+    inputs: Vec<String>,
+    /// Record only these outputs (component.variable); default: every output
+    #[arg(long = "record", value_name = "C.V")]
+    record: Vec<String>,
+    /// Record every this many seconds (a multiple of the step)
+    #[arg(long)]
+    output_interval: Option<f64>,
+    /// Coupling scheme
+    #[arg(long, value_enum, default_value = "gauss-seidel")]
+    mode: ModeArg,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a system; writes DIR/results.csv and DIR/summary.json
+    Run {
+        #[command(flatten)]
+        common: Common,
+        /// Set a parameter or start value: component.variable=value
+        #[arg(long = "set", value_name = "C.V=VALUE")]
+        sets: Vec<String>,
+        /// Output directory
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Time each component's FMI calls against the master's own time
+        #[arg(long)]
+        profile: bool,
+    },
+    /// Run the Cartesian grid of the --set lists in parallel; writes DIR/sweep.csv
+    Sweep {
+        #[command(flatten)]
+        common: Common,
+        /// A swept variable: component.variable=v1,v2,...
+        #[arg(long = "set", value_name = "C.V=V1,V2,...", required = true)]
+        sets: Vec<String>,
+        /// Parallel workers
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Output directory
+        #[arg(long, default_value = "out/sweep")]
+        out: PathBuf,
+    },
+    /// Print a summary of an FMU's model description
+    Info {
+        /// The .fmu file
+        fmu: PathBuf,
+    },
+    /// Plot columns of a results.csv over time
+    Plot {
+        /// The results.csv
+        results: PathBuf,
+        /// Columns to plot (comma-separated or repeated)
+        #[arg(long, value_delimiter = ',', required = true)]
+        vars: Vec<String>,
+        /// Output file, .png or .svg
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+fn options(c: &Common, out: PathBuf) -> Result<RunOptions, MasterError> {
+    let mut o = RunOptions::new(out);
+    o.stop_time = c.stop_time;
+    o.step = c.step;
+    o.inputs = c
+        .inputs
+        .iter()
+        .map(|s| Assignment::parse(s))
+        .collect::<Result<_, _>>()?;
+    o.record = (!c.record.is_empty()).then(|| c.record.clone());
+    o.output_interval = c.output_interval;
+    o.mode = match c.mode {
+        ModeArg::GaussSeidel => Mode::GaussSeidel,
+        ModeArg::Jacobi => Mode::Jacobi,
+    };
+    o.progress = true;
+    Ok(o)
+}
+
+fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
+    match cli.command {
+        Command::Run {
+            common,
+            sets,
+            out,
+            profile,
+        } => {
+            let system = ssp::load(&common.system)?;
+            let mut o = options(&common, out.clone())?;
+            o.sets = sets
+                .iter()
+                .map(|s| Assignment::parse(s))
+                .collect::<Result<_, _>>()?;
+            o.profile = profile;
+            let outcome = armc_master::run(&system, &o);
+            let s = &outcome.summary;
+            match outcome.error {
+                Some(e) => {
+                    eprintln!("armc run: {e}");
+                    if std::path::Path::new(&s.results).is_file() {
+                        eprintln!(
+                            "results up to t = {} s are in {}",
+                            s.simulated_time_s + s.start_time,
+                            s.results
+                        );
+                    }
+                    Ok(ExitCode::FAILURE)
+                }
+                None => {
+                    println!(
+                        "{}: {} steps to t = {} s in {:.3} s (real-time factor {:.1}); {}",
+                        s.system,
+                        s.steps,
+                        s.stop_time,
+                        s.wall_time_s,
+                        s.real_time_factor,
+                        out.display()
+                    );
+                    Ok(ExitCode::SUCCESS)
+                }
+            }
+        }
+        Command::Sweep {
+            common,
+            sets,
+            jobs,
+            out,
+        } => {
+            let system = ssp::load(&common.system)?;
+            let o = options(&common, out.clone())?;
+            let axes: Vec<Axis> = sets
+                .iter()
+                .map(|s| Axis::parse(s))
+                .collect::<Result<_, _>>()?;
+            let n: usize = axes.iter().map(|a| a.values.len()).product();
+            let failed = sweep::sweep(&system, &axes, &o, jobs, &out)?;
+            println!(
+                "{n} points, {failed} failed: {}",
+                out.join("sweep.csv").display()
+            );
+            Ok(if failed == 0 {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(3)
+            })
+        }
+        Command::Info { fmu } => {
+            print!("{}", info::info(&fmu)?);
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Plot { results, vars, out } => {
+            plot::plot(&results, &vars, &out)?;
+            println!("{}", out.display());
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match main_inner(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("armc: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

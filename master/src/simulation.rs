@@ -1,0 +1,617 @@
+//! One run of a system: instantiation, initialization, fixed-step multi-rate
+//! stepping, recording, summary.
+//!
+//! Time is `t_n = t0 + n·h`, never accumulated. A component with step factor
+//! m communicates at every n divisible by m, with step m·h; its outputs after a
+//! step to t_{n+m} are published when the master reaches t_{n+m}, so between
+//! its steps consumers see them held.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+use fmi::fmi2::instance::{CoSimulation, Common};
+use serde::Serialize;
+
+use crate::component::{Component, LoadedFmu, load_fmu};
+use crate::error::MasterError;
+use crate::file_inputs::{self, FileSignal};
+use crate::fmu_log;
+use crate::plan::{FileTarget, Mode, Op, Plan, Source};
+use crate::results::{Recorder, SignalStats};
+use crate::ssp::SystemSpec;
+
+/// `component.variable=value`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Assignment {
+    /// Component name.
+    pub component: String,
+    /// Variable name.
+    pub variable: String,
+    /// Value as text.
+    pub value: String,
+}
+
+impl Assignment {
+    /// Parses `component.variable=value`.
+    pub fn parse(s: &str) -> Result<Assignment, MasterError> {
+        let (target, value) = s
+            .split_once('=')
+            .ok_or_else(|| MasterError::system(format!("'{s}' is not component.variable=value")))?;
+        let (component, variable) = target
+            .split_once('.')
+            .ok_or_else(|| MasterError::system(format!("'{target}' is not component.variable")))?;
+        Ok(Assignment {
+            component: component.to_owned(),
+            variable: variable.to_owned(),
+            value: value.to_owned(),
+        })
+    }
+}
+
+/// How to run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Overrides the system's stop time.
+    pub stop_time: Option<f64>,
+    /// Overrides the system's base step.
+    pub step: Option<f64>,
+    /// Parameter and start values, applied after the system's bindings.
+    pub sets: Vec<Assignment>,
+    /// File-driven inputs: `component.variable=PATH[#COL][,hold|,linear]`.
+    pub inputs: Vec<Assignment>,
+    /// Where results.csv and summary.json go.
+    pub out_dir: PathBuf,
+    /// Record every this many seconds (a multiple of the base step); default:
+    /// every base step.
+    pub output_interval: Option<f64>,
+    /// Signals to record (`component.variable`); default: every output.
+    pub record: Option<Vec<String>>,
+    /// The coupling scheme.
+    pub mode: Mode,
+    /// Time each component's FMI calls.
+    pub profile: bool,
+    /// Show a progress bar on a terminal for runs longer than a second.
+    pub progress: bool,
+    /// Appended to component names to make instance names unique (sweeps).
+    pub instance_suffix: String,
+}
+
+impl RunOptions {
+    /// Defaults: the system's own times, Gauss-Seidel, everything recorded.
+    pub fn new(out_dir: impl Into<PathBuf>) -> RunOptions {
+        RunOptions {
+            stop_time: None,
+            step: None,
+            sets: Vec::new(),
+            inputs: Vec::new(),
+            out_dir: out_dir.into(),
+            output_interval: None,
+            record: None,
+            mode: Mode::GaussSeidel,
+            profile: false,
+            progress: false,
+            instance_suffix: String::new(),
+        }
+    }
+}
+
+/// Per component in the summary.
+#[derive(Clone, Debug, Serialize)]
+pub struct ComponentSummary {
+    /// Component name.
+    pub name: String,
+    /// The FMU file.
+    pub fmu: String,
+    /// Step factor.
+    pub step_factor: u64,
+    /// Seconds inside its FMI calls (with --profile).
+    pub fmi_time_s: Option<f64>,
+    /// Number of its FMI calls (with --profile).
+    pub fmi_calls: Option<u64>,
+}
+
+/// `summary.json`.
+#[derive(Clone, Debug, Serialize)]
+pub struct Summary {
+    /// The system's name.
+    pub system: String,
+    /// Coupling scheme.
+    pub mode: String,
+    /// Start time (s).
+    pub start_time: f64,
+    /// Stop time (s).
+    pub stop_time: f64,
+    /// Base step (s).
+    pub step: f64,
+    /// Base steps completed.
+    pub steps: u64,
+    /// Simulated time reached (s).
+    pub simulated_time_s: f64,
+    /// Wall-clock time of the run, loading and initialization included (s).
+    pub wall_time_s: f64,
+    /// Simulated seconds per wall-clock second.
+    pub real_time_factor: f64,
+    /// Wall time outside FMI calls (with --profile).
+    pub master_time_s: Option<f64>,
+    /// Components.
+    pub components: Vec<ComponentSummary>,
+    /// Statistics of the recorded signals.
+    pub signals: BTreeMap<String, SignalStats>,
+    /// The results file.
+    pub results: String,
+    /// Why the run stopped early, if it did.
+    pub error: Option<String>,
+}
+
+/// A run's summary and, if it failed, why.
+#[derive(Debug)]
+pub struct Outcome {
+    /// Always written to summary.json.
+    pub summary: Summary,
+    /// The failure, if any; results up to it are on disk.
+    pub error: Option<MasterError>,
+}
+
+struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+    enabled: bool,
+    started: Instant,
+    total: u64,
+}
+
+impl Progress {
+    fn tick(&mut self, n: u64) {
+        if !self.enabled || n % 256 != 0 {
+            return;
+        }
+        if self.bar.is_none() && self.started.elapsed() > Duration::from_secs(1) {
+            use std::io::IsTerminal;
+            if std::io::stderr().is_terminal() {
+                let bar = indicatif::ProgressBar::new(self.total);
+                bar.set_style(
+                    indicatif::ProgressStyle::with_template(
+                        "{bar:40} {pos}/{len} steps, {elapsed} elapsed, {eta} left",
+                    )
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+                );
+                self.bar = Some(bar);
+            } else {
+                self.enabled = false;
+            }
+        }
+        if let Some(b) = &self.bar {
+            b.set_position(n);
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// Everything a run holds while it runs.
+struct Run {
+    components: Vec<Component>,
+    plan: Plan,
+    files: Vec<FileSignal>,
+    /// Published value of every output signal.
+    published: Vec<f64>,
+    /// Per component: values read after its last step and the base step at
+    /// which they become visible.
+    pending: Vec<Option<(u64, Vec<(usize, f64)>)>>,
+    scratch: Vec<f64>,
+}
+
+impl Run {
+    fn source(&self, s: Source, t: f64) -> f64 {
+        match s {
+            Source::Output(o) => self.published[o],
+            Source::File(f) => self.files[f].at(t),
+        }
+    }
+
+    fn execute(&mut self, op: &Op, t: f64) -> Result<(), MasterError> {
+        match op {
+            Op::Set {
+                comp,
+                ty,
+                vrs,
+                sources,
+            } => {
+                self.scratch.clear();
+                for s in sources {
+                    let v = self.source(*s, t);
+                    self.scratch.push(v);
+                }
+                let values = std::mem::take(&mut self.scratch);
+                let r = self.components[*comp].set_values(*ty, vrs, &values, t);
+                self.scratch = values;
+                r
+            }
+            Op::Get {
+                comp,
+                ty,
+                vrs,
+                slots,
+            } => {
+                self.scratch.resize(vrs.len(), 0.0);
+                let mut values = std::mem::take(&mut self.scratch);
+                let r = self.components[*comp].get_values(*ty, vrs, &mut values, t);
+                for (slot, v) in slots.iter().zip(&values) {
+                    self.published[*slot] = *v;
+                }
+                self.scratch = values;
+                r
+            }
+        }
+    }
+
+    fn read_after_step(&mut self, comp: usize, visible_at: u64, t: f64) -> Result<(), MasterError> {
+        let mut values = Vec::new();
+        let ops = std::mem::take(&mut self.plan.outputs_of[comp]);
+        let mut result = Ok(());
+        for op in &ops {
+            if let Op::Get { ty, vrs, slots, .. } = op {
+                let mut buf = vec![0.0; vrs.len()];
+                if let Err(e) = self.components[comp].get_values(*ty, vrs, &mut buf, t) {
+                    result = Err(e);
+                    break;
+                }
+                values.extend(slots.iter().copied().zip(buf));
+            }
+        }
+        self.plan.outputs_of[comp] = ops;
+        result?;
+        self.pending[comp] = Some((visible_at, values));
+        Ok(())
+    }
+
+    fn release(&mut self, n: u64) {
+        for p in &mut self.pending {
+            if p.as_ref().is_some_and(|(at, _)| *at <= n) {
+                let (_, values) = p.take().expect("checked");
+                for (slot, v) in values {
+                    self.published[slot] = v;
+                }
+            }
+        }
+    }
+}
+
+fn positive(v: f64, what: &str) -> Result<f64, MasterError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(MasterError::system(format!(
+            "{what} {v} is not a positive number"
+        )))
+    }
+}
+
+/// The number of base steps of `h` in `span`, which must be a whole number.
+fn whole_steps(span: f64, h: f64, what: &str) -> Result<u64, MasterError> {
+    let n = (span / h).round();
+    if n < 0.0 || (n * h - span).abs() > 1e-9 * span.abs().max(h) {
+        return Err(MasterError::system(format!(
+            "{what} {span} s is not a whole number of base steps of {h} s"
+        )));
+    }
+    Ok(n as u64)
+}
+
+/// Runs `system`, writing `results.csv` and `summary.json` into the output
+/// directory. Both are written also when the run fails.
+pub fn run(system: &SystemSpec, opts: &RunOptions) -> Outcome {
+    let started = Instant::now();
+    let mut summary = Summary {
+        system: system.name.clone(),
+        mode: opts.mode.name().to_owned(),
+        start_time: system.start_time,
+        stop_time: opts.stop_time.or(system.stop_time).unwrap_or(f64::NAN),
+        step: opts.step.or(system.step).unwrap_or(f64::NAN),
+        steps: 0,
+        simulated_time_s: 0.0,
+        wall_time_s: 0.0,
+        real_time_factor: 0.0,
+        master_time_s: None,
+        components: Vec::new(),
+        signals: BTreeMap::new(),
+        results: opts.out_dir.join("results.csv").display().to_string(),
+        error: None,
+    };
+    let mut recorder = None;
+    let mut components_out = Vec::new();
+    let error = run_inner(
+        system,
+        opts,
+        &mut summary,
+        &mut recorder,
+        &mut components_out,
+    )
+    .err();
+    if let Some(r) = recorder.as_mut() {
+        // Keep what was computed, whatever happened.
+        let _ = r.flush();
+        summary.signals = r.stats();
+    }
+    let wall = started.elapsed().as_secs_f64();
+    summary.wall_time_s = wall;
+    summary.simulated_time_s = summary.steps as f64 * summary.step;
+    summary.real_time_factor = if wall > 0.0 {
+        summary.simulated_time_s / wall
+    } else {
+        0.0
+    };
+    if opts.profile {
+        let fmi: f64 = components_out
+            .iter()
+            .filter_map(|c: &ComponentSummary| c.fmi_time_s)
+            .sum();
+        summary.master_time_s = Some((wall - fmi).max(0.0));
+    }
+    summary.components = components_out;
+    summary.error = error.as_ref().map(ToString::to_string);
+    if let Err(e) = write_summary(&opts.out_dir.join("summary.json"), &summary) {
+        return Outcome {
+            summary,
+            error: Some(error.unwrap_or(e)),
+        };
+    }
+    Outcome { summary, error }
+}
+
+fn write_summary(path: &Path, s: &Summary) -> Result<(), MasterError> {
+    let text = serde_json::to_string_pretty(s).map_err(|e| MasterError::system(e.to_string()))?;
+    std::fs::write(path, text + "\n")
+        .map_err(|e| MasterError::system(format!("{}: {e}", path.display())))
+}
+
+fn run_inner(
+    system: &SystemSpec,
+    opts: &RunOptions,
+    summary: &mut Summary,
+    recorder: &mut Option<Recorder>,
+    components_out: &mut Vec<ComponentSummary>,
+) -> Result<(), MasterError> {
+    fmu_log::install(true);
+    std::fs::create_dir_all(&opts.out_dir)
+        .map_err(|e| MasterError::system(format!("{}: {e}", opts.out_dir.display())))?;
+    let t0 = system.start_time;
+    let h = positive(
+        opts.step.or(system.step).ok_or_else(|| {
+            MasterError::system(format!(
+                "{}: no base step: give --step, or an org.armc-fmi Master or org.openmodelica FixedStepMaster annotation",
+                system.path.display()
+            ))
+        })?,
+        "the base step",
+    )?;
+    let stop = opts.stop_time.or(system.stop_time).ok_or_else(|| {
+        MasterError::system(format!(
+            "{}: no stop time: give --stop-time or a DefaultExperiment",
+            system.path.display()
+        ))
+    })?;
+    if !(stop.is_finite() && stop >= t0) {
+        return Err(MasterError::system(format!(
+            "stop time {stop} s is before the start time {t0} s"
+        )));
+    }
+    let n_steps = whole_steps(stop - t0, h, "the simulated span")?;
+    let record_every = match opts.output_interval {
+        Some(i) => whole_steps(
+            positive(i, "the output interval")?,
+            h,
+            "the output interval",
+        )?
+        .max(1),
+        None => 1,
+    };
+
+    // Load each FMU file once; instantiate each component.
+    let mut loaded: Vec<(PathBuf, Rc<LoadedFmu>)> = Vec::new();
+    let mut components: Vec<Component> = Vec::new();
+    for spec in &system.components {
+        let fmu = match loaded.iter().find(|(p, _)| *p == spec.source) {
+            Some((_, f)) => f.clone(),
+            None => {
+                let f = Rc::new(load_fmu(&spec.source, &spec.name)?);
+                loaded.push((spec.source.clone(), f.clone()));
+                f
+            }
+        };
+        let instance_name = format!("{}{}", spec.name, opts.instance_suffix);
+        components.push(Component::new(
+            &spec.name,
+            &instance_name,
+            fmu,
+            spec.step_factor,
+            opts.profile,
+        )?);
+        components_out.push(ComponentSummary {
+            name: spec.name.clone(),
+            fmu: spec.source.display().to_string(),
+            step_factor: spec.step_factor,
+            fmi_time_s: None,
+            fmi_calls: None,
+        });
+    }
+    let comp_index = |name: &str| -> Result<usize, MasterError> {
+        components
+            .iter()
+            .position(|c| c.name == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = components.iter().map(|c| c.name.as_str()).collect();
+                MasterError::system(format!(
+                    "no component '{name}' (components: {})",
+                    names.join(", ")
+                ))
+            })
+    };
+    let mut files = Vec::new();
+    let mut targets = Vec::new();
+    for a in &opts.inputs {
+        targets.push(FileTarget {
+            comp: comp_index(&a.component)?,
+            variable: a.variable.clone(),
+        });
+        files.push(file_inputs::read_spec(&a.value)?);
+    }
+    let plan = Plan::new(&components, &system.connections, &targets, opts.mode)?;
+
+    let recorded: Vec<usize> = match &opts.record {
+        None => (0..plan.outputs.len()).collect(),
+        Some(names) => names
+            .iter()
+            .map(|n| {
+                plan.outputs.iter().position(|o| o.name == *n).ok_or_else(|| {
+                    MasterError::system(format!("--record {n}: not an output of the system (outputs are component.variable)"))
+                })
+            })
+            .collect::<Result<_, _>>()?,
+    };
+    *recorder = Some(Recorder::create(
+        &opts.out_dir.join("results.csv"),
+        recorded
+            .iter()
+            .map(|o| plan.outputs[*o].name.clone())
+            .collect(),
+    )?);
+
+    let mut run = Run {
+        pending: vec![None; components.len()],
+        published: vec![0.0; plan.outputs.len()],
+        components,
+        plan,
+        files,
+        scratch: Vec::new(),
+    };
+    let result = simulate(
+        &mut run,
+        system,
+        opts,
+        summary,
+        recorder.as_mut().expect("created"),
+        &recorded,
+        t0,
+        h,
+        stop,
+        n_steps,
+        record_every,
+    );
+    for (c, out) in run.components.iter().zip(components_out.iter_mut()) {
+        if let Some(p) = c.profile {
+            out.fmi_time_s = Some(p.time.as_secs_f64());
+            out.fmi_calls = Some(p.calls);
+        }
+    }
+    result
+}
+
+#[allow(clippy::too_many_arguments)]
+fn simulate(
+    run: &mut Run,
+    system: &SystemSpec,
+    opts: &RunOptions,
+    summary: &mut Summary,
+    recorder: &mut Recorder,
+    recorded: &[usize],
+    t0: f64,
+    h: f64,
+    stop: f64,
+    n_steps: u64,
+    record_every: u64,
+) -> Result<(), MasterError> {
+    // Initialization: experiment, parameters and start values, then the
+    // connections in dependency order inside Initialization mode.
+    for c in &mut run.components {
+        c.call("fmi2SetupExperiment", t0, |i| {
+            i.setup_experiment(None, t0, Some(stop)).map(drop)
+        })?;
+    }
+    for spec in &system.components {
+        let ci = run
+            .components
+            .iter()
+            .position(|c| c.name == spec.name)
+            .expect("instantiated in order");
+        for (name, value) in &spec.parameters {
+            let v = run.components[ci].variable(name)?.clone();
+            run.components[ci].set_text(&v, &value.value, t0)?;
+        }
+    }
+    for a in &opts.sets {
+        let ci = run
+            .components
+            .iter()
+            .position(|c| c.name == a.component)
+            .ok_or_else(|| {
+                MasterError::system(format!(
+                    "--set {}.{}: no component '{}'",
+                    a.component, a.variable, a.component
+                ))
+            })?;
+        let v = run.components[ci].variable(&a.variable)?.clone();
+        run.components[ci].set_text(&v, &a.value, t0)?;
+    }
+    for c in &mut run.components {
+        c.call("fmi2EnterInitializationMode", t0, |i| {
+            Common::enter_initialization_mode(i).map(drop)
+        })?;
+    }
+    let init_ops = run.plan.init_ops.clone();
+    for op in &init_ops {
+        run.execute(op, t0)?;
+    }
+    for c in &mut run.components {
+        c.call("fmi2ExitInitializationMode", t0, |i| {
+            Common::exit_initialization_mode(i).map(drop)
+        })?;
+    }
+    for op in init_ops.iter().filter(|op| matches!(op, Op::Get { .. })) {
+        run.execute(op, t0)?;
+    }
+
+    let step_ops = run.plan.step_ops.clone();
+    let factors: Vec<u64> = run.components.iter().map(|c| c.step_factor).collect();
+    let mut progress = Progress {
+        bar: None,
+        enabled: opts.progress,
+        started: Instant::now(),
+        total: n_steps,
+    };
+    for n in 0..=n_steps {
+        let t = t0 + n as f64 * h;
+        run.release(n);
+        for op in &step_ops {
+            if n.is_multiple_of(factors[op.comp()]) {
+                run.execute(op, t)?;
+            }
+        }
+        if n.is_multiple_of(record_every) || n == n_steps {
+            recorder.row(t, recorded.iter().map(|o| run.published[*o]))?;
+        }
+        if n == n_steps {
+            break;
+        }
+        for ci in 0..run.components.len() {
+            let m = factors[ci];
+            if n.is_multiple_of(m) && n + m <= n_steps {
+                let hc = m as f64 * h;
+                run.components[ci].call("fmi2DoStep", t, |i| i.do_step(t, hc, true).map(drop))?;
+                run.read_after_step(ci, n + m, t + hc)?;
+            }
+        }
+        summary.steps = n + 1;
+        progress.tick(n);
+    }
+    progress.finish();
+    for c in &mut run.components {
+        c.terminate(stop)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,506 @@
+//! SSP 1.0 systems: an `.ssp` archive, a directory holding
+//! `SystemStructure.ssd`, or a bare `.ssd`, whose components point at `.fmu`
+//! files by relative path.
+//!
+//! Read: components, their connectors, connections, parameter bindings (inline
+//! `ParameterValues` and `.ssv` files, on components and on the system),
+//! `DefaultExperiment` start/stop, and the fixed step from an annotation: our
+//! own (`type="org.armc-fmi"`, `<armc:Master stepSize=…>`) or OMSimulator's
+//! (`type="org.openmodelica"`, `oms:FixedStepMaster/@stepSize`), so one file runs
+//! in both. A component's `<armc:Component stepFactor="m"/>` annotation makes it
+//! communicate every m base steps.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use armc_fmi2_xml::dom::{self, Element};
+
+use crate::error::MasterError;
+
+/// Our annotation type.
+pub const ARMC_ANNOTATION: &str = "org.armc-fmi";
+/// OMSimulator's annotation type.
+pub const OMS_ANNOTATION: &str = "org.openmodelica";
+
+/// A parameter value as written, with its SSV type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterValue {
+    /// `Real`, `Integer`, `Boolean`, `String` or `Enumeration`.
+    pub kind: String,
+    /// The `value` attribute.
+    pub value: String,
+}
+
+/// One `<ssd:Component>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComponentSpec {
+    /// The component (instance) name.
+    pub name: String,
+    /// The FMU, resolved against the system's directory.
+    pub source: PathBuf,
+    /// Communicates every `step_factor` base steps.
+    pub step_factor: u64,
+    /// Parameter bindings, in order: (variable name, value).
+    pub parameters: Vec<(String, ParameterValue)>,
+}
+
+/// One `<ssd:Connection>` between component connectors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConnectionSpec {
+    /// `startElement`
+    pub from_component: String,
+    /// `startConnector`
+    pub from_variable: String,
+    /// `endElement`
+    pub to_component: String,
+    /// `endConnector`
+    pub to_variable: String,
+}
+
+/// A system read from SSP.
+#[derive(Clone, Debug)]
+pub struct SystemSpec {
+    /// The system's name.
+    pub name: String,
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// Components in document order.
+    pub components: Vec<ComponentSpec>,
+    /// Connections in document order.
+    pub connections: Vec<ConnectionSpec>,
+    /// `DefaultExperiment/@startTime` (0 if absent).
+    pub start_time: f64,
+    /// `DefaultExperiment/@stopTime`.
+    pub stop_time: Option<f64>,
+    /// The fixed base step from an annotation.
+    pub step: Option<f64>,
+    /// An unpacked `.ssp`, kept as long as the system is.
+    _unpacked: Option<Arc<tempfile::TempDir>>,
+}
+
+fn sys_err(path: &Path, message: impl Into<String>) -> MasterError {
+    MasterError::system(format!("{}: {}", path.display(), message.into()))
+}
+
+/// Reads the system at `path`: `.ssp`, `.ssd` or a directory with
+/// `SystemStructure.ssd`.
+pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
+    if path.is_dir() {
+        let ssd = path.join("SystemStructure.ssd");
+        return read_ssd(&ssd, None);
+    }
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("ssp") => {
+            let file = std::fs::File::open(path).map_err(|e| sys_err(path, e.to_string()))?;
+            let mut zip = zip::ZipArchive::new(file)
+                .map_err(|e| sys_err(path, format!("not a zip archive: {e}")))?;
+            let dir = tempfile::Builder::new()
+                .prefix("armc-ssp-")
+                .tempdir()
+                .map_err(|e| {
+                    sys_err(
+                        path,
+                        format!("cannot create a directory to unpack into: {e}"),
+                    )
+                })?;
+            zip.extract(dir.path())
+                .map_err(|e| sys_err(path, format!("cannot unpack: {e}")))?;
+            let ssd = dir.path().join("SystemStructure.ssd");
+            if !ssd.is_file() {
+                return Err(sys_err(
+                    path,
+                    "the archive has no SystemStructure.ssd at its root",
+                ));
+            }
+            let mut spec = read_ssd(&ssd, Some(Arc::new(dir)))?;
+            spec.path = path.to_owned();
+            Ok(spec)
+        }
+        Some("ssd") => read_ssd(path, None),
+        _ => Err(sys_err(
+            path,
+            "a system is an .ssp archive, an .ssd file or a directory holding SystemStructure.ssd",
+        )),
+    }
+}
+
+fn parse_f64(e: &Element, attr: &str, path: &Path) -> Result<Option<f64>, MasterError> {
+    e.attr(attr)
+        .map(|s| {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    sys_err(
+                        path,
+                        format!(
+                            "line {}: {}/@{attr} '{s}' is not a finite number",
+                            e.line,
+                            e.local_name()
+                        ),
+                    )
+                })
+        })
+        .transpose()
+}
+
+/// Annotation children `<ssc:Annotation type=T>` under `<ssd:Annotations>` of `e`.
+fn annotations<'a>(e: &'a Element, kind: &str) -> Vec<&'a Element> {
+    e.children_local("Annotations")
+        .flat_map(|a| a.children_local("Annotation"))
+        .filter(|a| a.attr("type") == Some(kind))
+        .collect()
+}
+
+fn read_ssd(
+    ssd: &Path,
+    unpacked: Option<Arc<tempfile::TempDir>>,
+) -> Result<SystemSpec, MasterError> {
+    let text = std::fs::read_to_string(ssd).map_err(|e| sys_err(ssd, e.to_string()))?;
+    let root = dom::parse(&text).map_err(|e| sys_err(ssd, e))?;
+    if root.local_name() != "SystemStructureDescription" {
+        return Err(sys_err(
+            ssd,
+            format!(
+                "the root element is <{}>, not <ssd:SystemStructureDescription>",
+                root.name
+            ),
+        ));
+    }
+    let base = ssd.parent().unwrap_or(Path::new(".")).to_owned();
+    let system = root
+        .child_local("System")
+        .ok_or_else(|| sys_err(ssd, "no <ssd:System>"))?;
+
+    let mut step = None;
+    for a in annotations(system, ARMC_ANNOTATION) {
+        for m in a.descendants_local("Master") {
+            step = parse_f64(m, "stepSize", ssd)?.or(step);
+        }
+    }
+    if step.is_none() {
+        for a in annotations(system, OMS_ANNOTATION) {
+            for m in a.descendants_local("FixedStepMaster") {
+                step = parse_f64(m, "stepSize", ssd)?.or(step);
+            }
+        }
+    }
+
+    let mut components = Vec::new();
+    if let Some(elements) = system.child_local("Elements") {
+        for el in &elements.children {
+            match el.local_name() {
+                "Component" => components.push(read_component(el, &base, ssd)?),
+                "System" => {
+                    return Err(sys_err(
+                        ssd,
+                        format!(
+                            "line {}: nested systems are not supported; flatten the system",
+                            el.line
+                        ),
+                    ));
+                }
+                "SignalDictionaryReference" => {}
+                other => {
+                    return Err(sys_err(
+                        ssd,
+                        format!("line {}: element <{other}> is not supported", el.line),
+                    ));
+                }
+            }
+        }
+    }
+    // System-level bindings name variables as component.variable.
+    for binding in system
+        .child_local("ParameterBindings")
+        .into_iter()
+        .flat_map(|b| b.children_local("ParameterBinding"))
+    {
+        for (name, value) in read_binding(binding, &base, ssd)? {
+            let (comp, var) = name.split_once('.').ok_or_else(|| {
+                sys_err(ssd, format!("line {}: system parameter '{name}' does not name a component (component.variable)", binding.line))
+            })?;
+            let c = components
+                .iter_mut()
+                .find(|c: &&mut ComponentSpec| c.name == comp)
+                .ok_or_else(|| {
+                    sys_err(
+                        ssd,
+                        format!(
+                            "line {}: parameter '{name}': no component '{comp}'",
+                            binding.line
+                        ),
+                    )
+                })?;
+            c.parameters.push((var.to_owned(), value));
+        }
+    }
+
+    let mut connections = Vec::new();
+    for c in system
+        .child_local("Connections")
+        .into_iter()
+        .flat_map(|c| c.children_local("Connection"))
+    {
+        let get = |a: &str| {
+            c.attr(a)
+                .map(str::to_owned)
+                .ok_or_else(|| sys_err(ssd, format!("line {}: <ssd:Connection> lacks {a}", c.line)))
+        };
+        let (from_component, to_component) = match (c.attr("startElement"), c.attr("endElement")) {
+            (Some(a), Some(b)) => (a.to_owned(), b.to_owned()),
+            _ => {
+                return Err(sys_err(
+                    ssd,
+                    format!(
+                        "line {}: connections to the system's own connectors are not supported; connect components directly",
+                        c.line
+                    ),
+                ));
+            }
+        };
+        connections.push(ConnectionSpec {
+            from_component,
+            from_variable: get("startConnector")?,
+            to_component,
+            to_variable: get("endConnector")?,
+        });
+    }
+
+    let (mut start_time, mut stop_time) = (0.0, None);
+    if let Some(de) = root.child_local("DefaultExperiment") {
+        start_time = parse_f64(de, "startTime", ssd)?.unwrap_or(0.0);
+        stop_time = parse_f64(de, "stopTime", ssd)?;
+    }
+    Ok(SystemSpec {
+        name: root
+            .attr("name")
+            .or(system.attr("name"))
+            .unwrap_or("system")
+            .to_owned(),
+        path: ssd.to_owned(),
+        components,
+        connections,
+        start_time,
+        stop_time,
+        step,
+        _unpacked: unpacked,
+    })
+}
+
+fn read_component(el: &Element, base: &Path, ssd: &Path) -> Result<ComponentSpec, MasterError> {
+    let name = el
+        .attr("name")
+        .ok_or_else(|| {
+            sys_err(
+                ssd,
+                format!("line {}: <ssd:Component> lacks a name", el.line),
+            )
+        })?
+        .to_owned();
+    if let Some(t) = el.attr("type")
+        && t != "application/x-fmu-sharedlibrary"
+    {
+        return Err(sys_err(
+            ssd,
+            format!(
+                "line {}: component '{name}' has type '{t}'; only FMUs are supported",
+                el.line
+            ),
+        ));
+    }
+    let source = el.attr("source").ok_or_else(|| {
+        sys_err(
+            ssd,
+            format!("line {}: component '{name}' lacks a source", el.line),
+        )
+    })?;
+    let source = base.join(source.strip_prefix("file:").unwrap_or(source));
+    let mut step_factor = 1;
+    for a in annotations(el, ARMC_ANNOTATION) {
+        for c in a.descendants_local("Component") {
+            if let Some(f) = c.attr("stepFactor") {
+                step_factor = f
+                    .parse::<u64>()
+                    .ok()
+                    .filter(|m| *m >= 1)
+                    .ok_or_else(|| sys_err(ssd, format!("line {}: component '{name}': stepFactor '{f}' is not a positive integer", c.line)))?;
+            }
+        }
+    }
+    let mut parameters = Vec::new();
+    for b in el
+        .children_local("ParameterBindings")
+        .flat_map(|b| b.children_local("ParameterBinding"))
+    {
+        parameters.extend(read_binding(b, base, ssd)?);
+    }
+    Ok(ComponentSpec {
+        name,
+        source,
+        step_factor,
+        parameters,
+    })
+}
+
+/// The parameters of one `<ssd:ParameterBinding>`: inline `ParameterValues`, or
+/// an `.ssv` file named by `source`. A `prefix` is stripped from the names.
+fn read_binding(
+    b: &Element,
+    base: &Path,
+    ssd: &Path,
+) -> Result<Vec<(String, ParameterValue)>, MasterError> {
+    let set_owner;
+    let (set, origin): (&Element, PathBuf) = match b.attr("source") {
+        Some(src) => {
+            let path = base.join(src);
+            let text = std::fs::read_to_string(&path).map_err(|e| sys_err(&path, e.to_string()))?;
+            set_owner = dom::parse(&text).map_err(|e| sys_err(&path, e))?;
+            if set_owner.local_name() != "ParameterSet" {
+                return Err(sys_err(
+                    &path,
+                    format!(
+                        "the root element is <{}>, not <ssv:ParameterSet>",
+                        set_owner.name
+                    ),
+                ));
+            }
+            (&set_owner, path)
+        }
+        None => {
+            let values = b.child_local("ParameterValues").ok_or_else(|| {
+                sys_err(
+                    ssd,
+                    format!(
+                        "line {}: <ssd:ParameterBinding> has neither source nor ParameterValues",
+                        b.line
+                    ),
+                )
+            })?;
+            let set = values.child_local("ParameterSet").ok_or_else(|| {
+                sys_err(
+                    ssd,
+                    format!(
+                        "line {}: <ssd:ParameterValues> holds no <ssv:ParameterSet>",
+                        values.line
+                    ),
+                )
+            })?;
+            (set, ssd.to_owned())
+        }
+    };
+    let prefix = b.attr("prefix").unwrap_or("");
+    let mut out = Vec::new();
+    for p in set
+        .children_local("Parameters")
+        .flat_map(|p| p.children_local("Parameter"))
+    {
+        let name = p.attr("name").ok_or_else(|| {
+            sys_err(
+                &origin,
+                format!("line {}: <ssv:Parameter> lacks a name", p.line),
+            )
+        })?;
+        let typed = p
+            .children
+            .iter()
+            .find(|c| {
+                matches!(
+                    c.local_name(),
+                    "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
+                )
+            })
+            .ok_or_else(|| {
+                sys_err(
+                    &origin,
+                    format!("line {}: parameter '{name}' has no value element", p.line),
+                )
+            })?;
+        let value = typed.attr("value").ok_or_else(|| {
+            sys_err(
+                &origin,
+                format!("line {}: parameter '{name}' has no value", p.line),
+            )
+        })?;
+        out.push((
+            name.strip_prefix(prefix).unwrap_or(name).to_owned(),
+            ParameterValue {
+                kind: typed.local_name().to_owned(),
+                value: value.to_owned(),
+            },
+        ));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SSD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+  xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+  xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+  xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+  xmlns:armc="https://armc-fmi.invalid/ssp" name="loop" version="1.0">
+  <ssd:System name="root">
+    <ssd:Elements>
+      <ssd:Component name="int" type="application/x-fmu-sharedlibrary" source="fmus/TestIntegrator.fmu">
+        <ssd:Connectors><ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
+            <ssv:Parameter name="x0"><ssv:Real value="1"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+        <ssd:Annotations><ssc:Annotation type="org.armc-fmi"><armc:Component stepFactor="4"/></ssc:Annotation></ssd:Annotations>
+      </ssd:Component>
+      <ssd:Component name="gain" source="fmus/TestGain.fmu"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="int" startConnector="x" endElement="gain" endConnector="u"/>
+    </ssd:Connections>
+    <ssd:Annotations><ssc:Annotation type="org.openmodelica"><oms:Annotations><oms:SimulationInformation>
+      <oms:FixedStepMaster description="oms-ma" stepSize="0.001000"/>
+    </oms:SimulationInformation></oms:Annotations></ssc:Annotation></ssd:Annotations>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="2"/>
+</ssd:SystemStructureDescription>"#;
+
+    #[test]
+    fn reads_components_bindings_connections_and_the_oms_step() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("loop.ssd");
+        std::fs::write(&p, SSD).unwrap();
+        let s = load(&p).unwrap();
+        assert_eq!(s.components.len(), 2);
+        assert_eq!(s.components[0].step_factor, 4);
+        assert_eq!(
+            s.components[0].source,
+            dir.path().join("fmus/TestIntegrator.fmu")
+        );
+        assert_eq!(s.components[0].parameters[0].0, "x0");
+        assert_eq!(s.components[0].parameters[0].1.value, "1");
+        assert_eq!(s.connections[0].to_variable, "u");
+        assert_eq!(
+            (s.start_time, s.stop_time, s.step),
+            (0.0, Some(2.0), Some(0.001))
+        );
+    }
+
+    #[test]
+    fn errors_name_the_file_and_line() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("bad.ssd");
+        std::fs::write(&p, SSD.replace("stepFactor=\"4\"", "stepFactor=\"0\"")).unwrap();
+        let e = load(&p).unwrap_err().to_string();
+        assert!(e.contains("bad.ssd") && e.contains("stepFactor '0'"), "{e}");
+        assert!(load(&dir.path().join("missing.ssd")).is_err());
+        assert!(
+            load(Path::new("x.txt"))
+                .unwrap_err()
+                .to_string()
+                .contains(".ssp archive")
+        );
+    }
+}

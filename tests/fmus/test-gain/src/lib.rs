@@ -1,0 +1,44 @@
+//! TestGain: y = k u, with direct feedthrough; from `failAt` on every step fails.
+
+use armc_fmi2::{
+    Environment, Model, ModelDescription, Phase, StateError, StateReader, StateWriter, StepError,
+    Values,
+};
+
+include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+
+/// The gain block (stateless: everything is in the values).
+#[derive(Clone, Debug, Default)]
+pub struct TestGain;
+
+impl Model for TestGain {
+    const STATE_VERSION: u32 = 1;
+    fn description() -> &'static ModelDescription {
+        &MODEL_DESCRIPTION
+    }
+    fn instantiate(_env: &Environment) -> Result<Self, String> {
+        Ok(TestGain)
+    }
+    fn configure(&mut self, _values: &Values, _phase: Phase, _time: f64) -> Result<(), String> {
+        Ok(())
+    }
+    fn calculate_values(&self, v: &mut Values) {
+        v[vr::Y] = v[vr::K] * v[vr::U];
+    }
+    fn do_step(&mut self, v: &mut Values, t: f64, _h: f64) -> Result<(), StepError> {
+        let fail_at = v[vr::FAILAT];
+        if fail_at >= 0.0 && t >= fail_at {
+            return Err(StepError::Failed(format!(
+                "failAt = {fail_at} s reached at t = {t} s"
+            )));
+        }
+        self.calculate_values(v);
+        Ok(())
+    }
+    fn save(&self, _w: &mut StateWriter) {}
+    fn load(&mut self, _v: &Values, _r: &mut StateReader<'_>) -> Result<(), StateError> {
+        Ok(())
+    }
+}
+
+armc_fmi2::export_fmu!(TestGain);

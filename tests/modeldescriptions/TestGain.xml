@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TestGain" guid="{67df4464-d727-43f2-82ca-618967290673}" description="Test block: y = k u with direct feedthrough; a step starting at or after failAt (when failAt is not negative) fails with fmi2Error." author="armc-fmi" version="0.1.0" generationTool="armc-fmi packager" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TestGain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <LogCategories>
+    <Category name="logEvents"/>
+    <Category name="logStatusWarning"/>
+    <Category name="logStatusDiscard"/>
+    <Category name="logStatusError"/>
+    <Category name="logStatusFatal"/>
+    <Category name="logAll"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input" variability="continuous" description="Input"><Real start="0"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output" variability="continuous" initial="calculated" description="Output k u"><Real/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="2" causality="parameter" variability="tunable" initial="exact" description="Gain"><Real start="1"/></ScalarVariable>
+    <ScalarVariable name="failAt" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Time (s) from which every step fails; negative: never"><Real start="-1"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="2" dependencies="1"/></Outputs>
+    <InitialUnknowns><Unknown index="2" dependencies="1 3"/></InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
