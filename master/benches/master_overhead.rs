@@ -1,1 +1,122 @@
-fn main() {}
+//! The master's own cost per component step, against the same FMI calls made
+//! directly in a hand-written loop, on tests/systems/six_chain.ssd: six
+//! trivial test blocks at 2 kHz for 56 s (112,000 steps), the size of the ARMC
+//! loop. Each case runs three times; the fastest counts. Run with
+//! `build-scripts/bench` (needs dist/test-fmus).
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use armc_master::{RunOptions, load, run};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+
+const H: f64 = 0.0005;
+const STEPS: usize = 112_000;
+const COMPONENTS: usize = 6;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn best(f: impl Fn() -> Duration) -> Duration {
+    (0..3).map(|_| f()).min().unwrap()
+}
+
+/// The master's FMI calls per step, written out by hand: each gain's input set
+/// and its feedthrough output read, every block stepped and its output read.
+fn direct() -> Duration {
+    let dir = root().join("dist/test-fmus");
+    let imp = |m: &str| -> fmi::fmi2::import::Fmi2Import {
+        fmi::import::from_path(dir.join(format!("{m}.fmu"))).unwrap()
+    };
+    let (sine, gain, int) = (imp("TestSine"), imp("TestGain"), imp("TestIntegrator"));
+    let mut insts: Vec<InstanceCS> = vec![sine.instantiate_cs("d-sine", false, false).unwrap()];
+    for i in 0..4 {
+        insts.push(
+            gain.instantiate_cs(&format!("d-g{i}"), false, false)
+                .unwrap(),
+        );
+    }
+    insts.push(int.instantiate_cs("d-int", false, false).unwrap());
+    for i in insts.iter_mut() {
+        i.setup_experiment(None, 0.0, None).unwrap();
+        Common::enter_initialization_mode(i).unwrap();
+        Common::exit_initialization_mode(i).unwrap();
+    }
+    // value references: sine.y 0; gain u 0, y 1; integrator u 0, x 1
+    let start = Instant::now();
+    let mut y = [0.0; COMPONENTS];
+    for n in 0..STEPS {
+        let t = n as f64 * H;
+        for c in 1..COMPONENTS {
+            insts[c].set_real(&[0], &[y[c - 1]]).unwrap();
+            if c < COMPONENTS - 1 {
+                let mut v = [0.0];
+                insts[c].get_real(&[1], &mut v).unwrap();
+                y[c] = v[0];
+            }
+        }
+        for (c, i) in insts.iter_mut().enumerate() {
+            i.do_step(t, H, true).unwrap();
+            let mut v = [0.0];
+            i.get_real(&[if c == 0 { 0 } else { 1 }], &mut v).unwrap();
+            y[c] = v[0];
+        }
+    }
+    std::hint::black_box(y);
+    start.elapsed()
+}
+
+fn master(record: bool) -> Duration {
+    let system = load(&root().join("tests/systems/six_chain.ssd")).unwrap();
+    let out = std::env::temp_dir().join(format!("armc-bench-{}", std::process::id()));
+    let mut o = RunOptions::new(&out);
+    if !record {
+        o.record = Some(Vec::new());
+    }
+    let start = Instant::now();
+    let outcome = run(&system, &o);
+    let t = start.elapsed();
+    assert!(outcome.error.is_none(), "{:?}", outcome.error);
+    assert_eq!(outcome.summary.steps as usize, STEPS);
+    let _ = std::fs::remove_dir_all(&out);
+    t
+}
+
+fn main() {
+    if std::env::args().any(|a| a == "--list") {
+        // cargo bench probes with --list; nothing to list for this harness.
+        return;
+    }
+    let per = |d: Duration| d.as_nanos() as f64 / (STEPS * COMPONENTS) as f64;
+    let d = best(direct);
+    let m0 = best(|| master(false));
+    let m1 = best(|| master(true));
+    println!("six_chain: {STEPS} steps x {COMPONENTS} components at 2 kHz, 56 s simulated");
+    println!(
+        "direct FMI loop:          {:8.1} ns per component step ({:.3} s)",
+        per(d),
+        d.as_secs_f64()
+    );
+    println!(
+        "master, not recording:    {:8.1} ns per component step ({:.3} s), ratio {:.2}",
+        per(m0),
+        m0.as_secs_f64(),
+        per(m0) / per(d)
+    );
+    println!(
+        "master, recording all:    {:8.1} ns per component step ({:.3} s), ratio {:.2}",
+        per(m1),
+        m1.as_secs_f64(),
+        per(m1) / per(d)
+    );
+    println!(
+        "master overhead:          {:8.1} ns per component step not recording, {:.1} recording",
+        per(m0) - per(d),
+        per(m1) - per(d)
+    );
+    println!(
+        "real-time factor (recording): {:.0}",
+        56.0 / m1.as_secs_f64()
+    );
+}

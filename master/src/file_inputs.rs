@@ -35,8 +35,8 @@ impl FileSignal {
         let n = self.times.len();
         // Index of the last sample with time <= t, allowing for t = n·h and
         // sample times k/fs rounding differently.
-        let t = t + 1e-12 * t.abs().max(1.0);
-        let k = self.times.partition_point(|x| *x <= t);
+        let tol = t + 1e-12 * t.abs().max(1.0);
+        let k = self.times.partition_point(|x| *x <= tol);
         if k == 0 {
             return self.values[0];
         }

@@ -163,7 +163,7 @@ struct Progress {
 
 impl Progress {
     fn tick(&mut self, n: u64) {
-        if !self.enabled || n % 256 != 0 {
+        if !self.enabled || !n.is_multiple_of(256) {
             return;
         }
         if self.bar.is_none() && self.started.elapsed() > Duration::from_secs(1) {
@@ -193,6 +193,13 @@ impl Progress {
     }
 }
 
+/// Output values of a component not yet visible to the others.
+#[derive(Clone, Default)]
+struct Pending {
+    visible_at: Option<u64>,
+    values: Vec<(usize, f64)>,
+}
+
 /// Everything a run holds while it runs.
 struct Run {
     components: Vec<Component>,
@@ -201,8 +208,8 @@ struct Run {
     /// Published value of every output signal.
     published: Vec<f64>,
     /// Per component: values read after its last step and the base step at
-    /// which they become visible.
-    pending: Vec<Option<(u64, Vec<(usize, f64)>)>>,
+    /// which they become visible (buffers reused from step to step).
+    pending: Vec<Pending>,
     scratch: Vec<f64>,
 }
 
@@ -251,31 +258,27 @@ impl Run {
     }
 
     fn read_after_step(&mut self, comp: usize, visible_at: u64, t: f64) -> Result<(), MasterError> {
-        let mut values = Vec::new();
-        let ops = std::mem::take(&mut self.plan.outputs_of[comp]);
-        let mut result = Ok(());
-        for op in &ops {
+        let pending = &mut self.pending[comp];
+        pending.values.clear();
+        for op in &self.plan.outputs_of[comp] {
             if let Op::Get { ty, vrs, slots, .. } = op {
-                let mut buf = vec![0.0; vrs.len()];
-                if let Err(e) = self.components[comp].get_values(*ty, vrs, &mut buf, t) {
-                    result = Err(e);
-                    break;
-                }
-                values.extend(slots.iter().copied().zip(buf));
+                self.scratch.resize(vrs.len(), 0.0);
+                self.components[comp].get_values(*ty, vrs, &mut self.scratch, t)?;
+                pending
+                    .values
+                    .extend(slots.iter().copied().zip(self.scratch.iter().copied()));
             }
         }
-        self.plan.outputs_of[comp] = ops;
-        result?;
-        self.pending[comp] = Some((visible_at, values));
+        pending.visible_at = Some(visible_at);
         Ok(())
     }
 
     fn release(&mut self, n: u64) {
         for p in &mut self.pending {
-            if p.as_ref().is_some_and(|(at, _)| *at <= n) {
-                let (_, values) = p.take().expect("checked");
-                for (slot, v) in values {
-                    self.published[slot] = v;
+            if p.visible_at.is_some_and(|at| at <= n) {
+                p.visible_at = None;
+                for (slot, v) in &p.values {
+                    self.published[*slot] = *v;
                 }
             }
         }
@@ -483,7 +486,7 @@ fn run_inner(
     )?);
 
     let mut run = Run {
-        pending: vec![None; components.len()],
+        pending: vec![Pending::default(); components.len()],
         published: vec![0.0; plan.outputs.len()],
         components,
         plan,
@@ -598,8 +601,7 @@ fn simulate(
         if n == n_steps {
             break;
         }
-        for ci in 0..run.components.len() {
-            let m = factors[ci];
+        for (ci, &m) in factors.iter().enumerate() {
             if n.is_multiple_of(m) && n + m <= n_steps {
                 let hc = m as f64 * h;
                 run.components[ci].call("fmi2DoStep", t, |i| i.do_step(t, hc, true).map(drop))?;

@@ -14,7 +14,7 @@ import fmpy
 from fmpy.validation import validate_fmu
 from fmpy.model_description import read_model_description
 
-from conftest import ROOT
+from conftest import ROOT, source_root
 
 # FMI 2.0 standard, section 2.1 and 4.2: the common and Co-Simulation functions.
 FMI2_CS_FUNCTIONS = {
@@ -71,7 +71,7 @@ def test_packaging_is_reproducible(fmu):
     target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
     with tempfile.TemporaryDirectory() as d:
         subprocess.run(
-            [str(target / "release" / "fmu-package"), "--root", str(ROOT),
+            [str(target / "release" / "fmu-package"), "--root", str(source_root(fmu)),
              "--lib-dir", str(target / "release"), "--out-dir", d, fmu.stem],
             check=True, capture_output=True,
         )

@@ -1,0 +1,426 @@
+//! The master on the test systems of tests/systems (FMUs from
+//! dist/test-fmus, built by build-scripts/build-fmus), each against its closed
+//! form: a discrete feedback loop, feedthrough ordering against the Jacobi lag,
+//! multi-rate hold, algebraic-loop detection, failure reporting, parameter
+//! overrides, file-driven inputs, .ssp archives and sweeps.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use armc_master::{Assignment, Mode, RunOptions, load, run};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .canonicalize()
+        .unwrap()
+}
+
+fn system(name: &str) -> PathBuf {
+    let fmus = root().join("dist/test-fmus");
+    assert!(
+        fmus.join("TestGain.fmu").is_file(),
+        "{} is empty: run build-scripts/build-fmus first",
+        fmus.display()
+    );
+    root().join("tests/systems").join(name)
+}
+
+fn out_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("armc-master-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// results.csv as (header, rows).
+fn results(dir: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_owned)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let i = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    rows.iter().map(|r| r[i]).collect()
+}
+
+fn run_ok(name: &str, tweak: impl FnOnce(&mut RunOptions)) -> (Vec<String>, Vec<Vec<f64>>) {
+    let out = out_dir(name);
+    let mut o = RunOptions::new(&out);
+    tweak(&mut o);
+    let outcome = run(&load(&system(name)).unwrap(), &o);
+    assert!(outcome.error.is_none(), "{:?}", outcome.error);
+    results(&out)
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs().max(1e-300)
+}
+
+/// x[n+1] = x[n] + h k x[n] with x0 = 1, k = -2, h = 0.01 (Gauss-Seidel: the
+/// gain's feedthrough refreshes u at the same t): x[n] = (1 + k h)^n.
+#[test]
+fn feedback_loop_follows_its_closed_form() {
+    let (h, rows) = run_ok("feedback.ssd", |_| {});
+    let (t, x, y) = (
+        column(&h, &rows, "time"),
+        column(&h, &rows, "int.x"),
+        column(&h, &rows, "gain.y"),
+    );
+    assert_eq!(rows.len(), 101);
+    for n in 0..=100 {
+        // Time is t0 + n·h, never accumulated.
+        assert_eq!(t[n].to_bits(), (n as f64 * 0.01).to_bits(), "t[{n}]");
+        let want = 0.98f64.powi(n as i32);
+        assert!(close(x[n], want, 1e-12), "x[{n}] = {} vs {want}", x[n]);
+        assert!(close(y[n], -2.0 * want, 1e-12));
+    }
+}
+
+/// Jacobi: the gain's output lags one step, so x[n+1] = x[n] + h k x[n-1] with
+/// x[-1] = x[0] (the initialization propagates x0): the roots of
+/// r² = r + h k give x[n] = A r1^n + B r2^n.
+#[test]
+fn feedback_loop_in_jacobi_lags_one_step() {
+    let (h, rows) = run_ok("feedback.ssd", |o| o.mode = Mode::Jacobi);
+    let x = column(&h, &rows, "int.x");
+    let (hk, x0) = (0.01 * -2.0, 1.0);
+    let d = (1.0f64 + 4.0 * hk).sqrt();
+    let (r1, r2) = ((1.0 + d) / 2.0, (1.0 - d) / 2.0);
+    let x1 = x0 + hk * x0;
+    // A + B = x0, A r1 + B r2 = x1
+    let b = (x1 - r1 * x0) / (r2 - r1);
+    let a = x0 - b;
+    for (n, xn) in x.iter().enumerate() {
+        let want = a * r1.powi(n as i32) + b * r2.powi(n as i32);
+        assert!(close(*xn, want, 1e-11), "x[{n}] = {xn} vs {want}");
+    }
+}
+
+/// sine -> gain1 (k = 2) -> gain2 (k = 3), both gains with direct feedthrough:
+/// Gauss-Seidel delivers 6 sin(2π t) at the same t; Jacobi two steps later.
+#[test]
+fn feedthrough_order_against_jacobi_lag() {
+    let s = |t: f64| (2.0 * std::f64::consts::PI * t).sin();
+    let (h, rows) = run_ok("chain.ssd", |_| {});
+    let y = column(&h, &rows, "gain2.y");
+    for (n, yn) in y.iter().enumerate() {
+        assert!(
+            (yn - 6.0 * s(n as f64 * 0.01)).abs() < 1e-12,
+            "GS y[{n}] = {yn}"
+        );
+    }
+    let (h, rows) = run_ok("chain.ssd", |o| o.mode = Mode::Jacobi);
+    let y = column(&h, &rows, "gain2.y");
+    for (n, yn) in y.iter().enumerate().skip(2) {
+        assert!(
+            (yn - 6.0 * s((n - 2) as f64 * 0.01)).abs() < 1e-12,
+            "Jacobi y[{n}] = {yn}"
+        );
+    }
+}
+
+/// A sine communicating every 4 base steps, read by a gain at every step, read
+/// by a gain every 5 steps: each sees the slower signal held (zero-order hold).
+#[test]
+fn slower_components_are_held_between_their_steps() {
+    let s = |n: usize| (2.0 * std::f64::consts::PI * 2.0 * n as f64 * 0.01).sin();
+    let (h, rows) = run_ok("multirate.ssd", |_| {});
+    let (fast, slow) = (column(&h, &rows, "fast.y"), column(&h, &rows, "slow.y"));
+    for n in 0..=100 {
+        let held4 = s(4 * (n / 4));
+        assert!(
+            (fast[n] - held4).abs() < 1e-12,
+            "fast[{n}] = {} vs {held4}",
+            fast[n]
+        );
+        let held5 = s(4 * ((5 * (n / 5)) / 4));
+        assert!(
+            (slow[n] - held5).abs() < 1e-12,
+            "slow[{n}] = {} vs {held5}",
+            slow[n]
+        );
+    }
+}
+
+#[test]
+fn an_algebraic_loop_is_an_error_naming_the_cycle() {
+    let out = out_dir("loop");
+    let outcome = run(&load(&system("loop.ssd")).unwrap(), &RunOptions::new(&out));
+    let e = outcome.error.expect("a loop is refused").to_string();
+    assert!(
+        e.contains("algebraic loop") && e.contains("g1.y -> g2.u -> g2.y -> g1.u -> g1.y"),
+        "{e}"
+    );
+    // Jacobi breaks the loop with its one-step delay.
+    let mut o = RunOptions::new(&out);
+    o.mode = Mode::Jacobi;
+    assert!(run(&load(&system("loop.ssd")).unwrap(), &o).error.is_none());
+}
+
+/// The gain fails from t = 0.5 s: the error names the component, the call and
+/// the time, carries the FMU's reason, and the rows up to 0.5 s stay on disk.
+#[test]
+fn a_failing_component_is_reported_and_results_are_kept() {
+    let out = out_dir("failing");
+    let outcome = run(
+        &load(&system("failing.ssd")).unwrap(),
+        &RunOptions::new(&out),
+    );
+    let e = outcome.error.expect("the gain fails");
+    assert_eq!(
+        (e.component.as_deref(), e.call.as_deref(), e.time),
+        (Some("gain"), Some("fmi2DoStep"), Some(0.5))
+    );
+    assert!(e.message.contains("failAt = 0.5 s reached"), "{e}");
+    let (h, rows) = results(&out);
+    let t = column(&h, &rows, "time");
+    assert_eq!(*t.last().unwrap(), 0.5);
+    let x = column(&h, &rows, "int.x");
+    assert!(close(x[50], 0.98f64.powi(50), 1e-12));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        summary["error"]
+            .as_str()
+            .unwrap()
+            .contains("component 'gain', fmi2DoStep at t = 0.5 s")
+    );
+    assert_eq!(summary["steps"], 50);
+}
+
+#[test]
+fn set_overrides_the_system_parameters() {
+    let (h, rows) = run_ok("feedback.ssd", |o| {
+        o.sets.push(Assignment::parse("gain.k=-1").unwrap());
+        o.sets.push(Assignment::parse("int.x0=2").unwrap());
+        o.stop_time = Some(0.5);
+    });
+    let x = column(&h, &rows, "int.x");
+    assert_eq!(x.len(), 51);
+    assert!(close(x[50], 2.0 * 0.99f64.powi(50), 1e-12));
+    let out = out_dir("bad-set");
+    let mut o = RunOptions::new(&out);
+    o.sets.push(Assignment::parse("gain.nope=1").unwrap());
+    let e = run(&load(&system("feedback.ssd")).unwrap(), &o)
+        .error
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("no variable 'nope'") && e.contains("component 'gain'"),
+        "{e}"
+    );
+}
+
+/// A CSV column drives the gain's input, linearly interpolated: the samples
+/// (0, 0), (0.5, 1), (1, 0) give the triangle 2t, 2 - 2t.
+#[test]
+fn a_csv_column_drives_an_input() {
+    let out = out_dir("csv");
+    std::fs::create_dir_all(&out).unwrap();
+    let csv = out.join("u.csv");
+    std::fs::write(&csv, "time,u\n0,0\n0.5,1\n1,0\n").unwrap();
+    let (h, rows) = run_ok("single.ssd", |o| {
+        o.inputs
+            .push(Assignment::parse(&format!("gain.u={}#u,linear", csv.display())).unwrap());
+        o.sets.push(Assignment::parse("gain.k=3").unwrap());
+    });
+    let y = column(&h, &rows, "gain.y");
+    for (n, yn) in y.iter().enumerate() {
+        let t = n as f64 * 0.01;
+        let tri = if t <= 0.5 { 2.0 * t } else { 2.0 - 2.0 * t };
+        assert!((yn - 3.0 * tri).abs() < 1e-12, "y[{n}] = {yn}");
+    }
+}
+
+/// MIT-BIH record 119, channel 0 (MLII), drives the gain at the record's 360 Hz:
+/// the gain's output is the record's physical signal, (adu − 1024) / 200 mV.
+#[test]
+fn a_wfdb_channel_drives_an_input() {
+    let data = armc_wfdb::data_dir(&root());
+    let hea = data.join("mitdb-ds1/119.hea");
+    if !hea.is_file() {
+        eprintln!(
+            "SKIPPED: no test data at {} (set ARMC_DATA_DIR)",
+            data.display()
+        );
+        return;
+    }
+    let (h, rows) = run_ok("single.ssd", |o| {
+        o.inputs
+            .push(Assignment::parse(&format!("gain.u={}#MLII", hea.display())).unwrap());
+        o.step = Some(1.0 / 360.0);
+        o.stop_time = Some(2.0);
+    });
+    let y = column(&h, &rows, "gain.y");
+    let record = armc_wfdb::Record::read(&hea).unwrap();
+    let want = record.physical(0);
+    assert_eq!(y.len(), 721);
+    for (n, yn) in y.iter().enumerate() {
+        assert_eq!(*yn, want[n], "sample {n}");
+    }
+}
+
+/// The same system as an .ssp archive (FMUs in resources/) gives the same results.
+#[test]
+fn an_ssp_archive_runs_like_its_directory() {
+    let out = out_dir("ssp");
+    std::fs::create_dir_all(&out).unwrap();
+    let ssd = std::fs::read_to_string(system("feedback.ssd"))
+        .unwrap()
+        .replace("../../dist/test-fmus/", "resources/");
+    let ssp = out.join("feedback.ssp");
+    {
+        use std::io::Write;
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&ssp).unwrap());
+        let opt = zip::write::SimpleFileOptions::default();
+        z.start_file("SystemStructure.ssd", opt).unwrap();
+        z.write_all(ssd.as_bytes()).unwrap();
+        for f in ["TestGain", "TestIntegrator"] {
+            z.start_file(format!("resources/{f}.fmu"), opt).unwrap();
+            z.write_all(&std::fs::read(root().join(format!("dist/test-fmus/{f}.fmu"))).unwrap())
+                .unwrap();
+        }
+        z.finish().unwrap();
+    }
+    let dir_results = run_ok("feedback.ssd", |_| {});
+    let o = RunOptions::new(out.join("run"));
+    assert!(run(&load(&ssp).unwrap(), &o).error.is_none());
+    assert_eq!(results(&out.join("run")), dir_results);
+}
+
+fn armc(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_armc"))
+        .args(args)
+        .output()
+        .expect("run armc")
+}
+
+/// `armc sweep` over a 3×3 grid with 2 workers: 9 rows, each with the final
+/// value x0 (1 + k h)^100 of the feedback loop.
+#[test]
+fn sweep_runs_the_grid_in_parallel() {
+    let out = out_dir("sweep");
+    let sys = system("feedback.ssd");
+    let o = armc(&[
+        "sweep",
+        sys.to_str().unwrap(),
+        "--set",
+        "gain.k=-1,-2,-3",
+        "--set",
+        "int.x0=1,2,3",
+        "--jobs",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 9);
+    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    for r in &rows {
+        let (k, x0): (f64, f64) = (
+            r[col("gain.k")].parse().unwrap(),
+            r[col("int.x0")].parse().unwrap(),
+        );
+        assert_eq!(r[col("status")], "ok");
+        let fin: f64 = r[col("int.x:final")].parse().unwrap();
+        assert!(close(fin, x0 * (1.0 + 0.01 * k).powi(100), 1e-12), "{r:?}");
+    }
+}
+
+#[test]
+fn sweep_keeps_going_past_a_failed_point() {
+    let out = out_dir("sweep-fail");
+    let sys = system("feedback.ssd");
+    let o = armc(&[
+        "sweep",
+        sys.to_str().unwrap(),
+        "--set",
+        "gain.failAt=0.3,-1",
+        "--jobs",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(3), "exit code 3: some points failed");
+    let text = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2);
+    assert!(
+        rows[0].contains("failed") && rows[0].contains("fmi2DoStep at t = 0.3 s"),
+        "{}",
+        rows[0]
+    );
+    assert!(rows[1].contains(",ok,"), "{}", rows[1]);
+}
+
+#[test]
+fn run_info_and_plot_from_the_command_line() {
+    let out = out_dir("cli");
+    let sys = system("chain.ssd");
+    let o = armc(&[
+        "run",
+        sys.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--profile",
+        "--output-interval",
+        "0.05",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (_, rows) = results(&out);
+    assert_eq!(rows.len(), 21, "every 0.05 s from 0 to 1");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["steps"], 100);
+    assert!(summary["components"][0]["fmi_calls"].as_u64().unwrap() > 100);
+    assert!(summary["master_time_s"].as_f64().unwrap() >= 0.0);
+
+    let info = armc(&[
+        "info",
+        root().join("dist/test-fmus/TestGain.fmu").to_str().unwrap(),
+    ]);
+    let text = String::from_utf8(info.stdout).unwrap();
+    assert!(
+        text.contains("TestGain") && text.contains("y <- u"),
+        "{text}"
+    );
+
+    for ext in ["svg", "png"] {
+        let fig = out.join(format!("fig.{ext}"));
+        let p = armc(&[
+            "plot",
+            out.join("results.csv").to_str().unwrap(),
+            "--vars",
+            "gain1.y,gain2.y",
+            "--out",
+            fig.to_str().unwrap(),
+        ]);
+        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+        let bytes = std::fs::read(&fig).unwrap();
+        if ext == "png" {
+            assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+        } else {
+            assert!(String::from_utf8_lossy(&bytes).contains("<svg"));
+        }
+    }
+    let bad = armc(&["run", "/nonexistent/system.ssd"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("/nonexistent/system.ssd"));
+}
