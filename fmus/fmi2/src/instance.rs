@@ -327,8 +327,8 @@ impl<M: Model> Instance<M> {
                 input.len()
             )));
         }
-        // Validate all, then apply all: a rejected call changes nothing.
-        let mut accepted = Vec::with_capacity(vrs.len());
+        // Validate all, then apply all: a rejected call changes nothing. (Two
+        // passes rather than a buffer: no allocation on the stepping path.)
         let mut parameter_changed = false;
         for (vr, v) in vrs.iter().zip(input.iter()) {
             let var = lookup::<M, K>(*vr)?;
@@ -347,7 +347,7 @@ impl<M: Model> Instance<M> {
                     self.state.name()
                 )));
             }
-            let value = K::check(var, v).map_err(|why| {
+            K::check(var, v).map_err(|why| {
                 CallError::error(format!(
                     "variable '{}' (vr {vr}, {}): {why}",
                     var.name,
@@ -355,10 +355,14 @@ impl<M: Model> Instance<M> {
                 ))
             })?;
             parameter_changed |= var.is_parameter();
-            accepted.push((*vr as usize, value));
         }
-        for (i, value) in accepted {
-            K::store(&mut self.values, i, value);
+        for (vr, v) in vrs.iter().zip(input.iter()) {
+            let var = lookup::<M, K>(*vr)?;
+            K::store(
+                &mut self.values,
+                *vr as usize,
+                K::check(var, v).map_err(CallError::error)?,
+            );
         }
         self.dirty = true;
         self.reconfigure |= parameter_changed;
@@ -751,18 +755,25 @@ fn check_range<T: PartialOrd + std::fmt::Display + Copy>(
     Ok(v)
 }
 
+/// The associated items every [`Kind`] shares: types, names, its table.
+macro_rules! kind_items {
+    ($decl:ty, $c:ty, $name:literal, $get:ident, $set:ident, $table:ident) => {
+        type Decl = $decl;
+        type C = $c;
+        const TYPE: &'static str = $name;
+        const GET: Function = Function::$get;
+        const SET: Function = Function::$set;
+        fn variables(d: &'static ModelDescription) -> &'static [Variable<$decl>] {
+            d.$table
+        }
+    };
+}
+
 struct RealKind;
 impl Kind for RealKind {
-    type Decl = f64;
-    type C = f64;
+    kind_items!(f64, f64, "Real", GetReal, SetReal, reals);
     type In<'a> = f64;
     type Stored = f64;
-    const TYPE: &'static str = "Real";
-    const GET: Function = Function::GetReal;
-    const SET: Function = Function::SetReal;
-    fn variables(d: &'static ModelDescription) -> &'static [Variable<f64>] {
-        d.reals
-    }
     fn get(values: &Values, i: usize) -> f64 {
         values.reals[i]
     }
@@ -779,16 +790,16 @@ impl Kind for RealKind {
 
 struct IntegerKind;
 impl Kind for IntegerKind {
-    type Decl = i32;
-    type C = Fmi2Integer;
+    kind_items!(
+        i32,
+        Fmi2Integer,
+        "Integer",
+        GetInteger,
+        SetInteger,
+        integers
+    );
     type In<'a> = Fmi2Integer;
     type Stored = i32;
-    const TYPE: &'static str = "Integer";
-    const GET: Function = Function::GetInteger;
-    const SET: Function = Function::SetInteger;
-    fn variables(d: &'static ModelDescription) -> &'static [Variable<i32>] {
-        d.integers
-    }
     fn get(values: &Values, i: usize) -> Fmi2Integer {
         values.integers[i]
     }
@@ -802,16 +813,16 @@ impl Kind for IntegerKind {
 
 struct BooleanKind;
 impl Kind for BooleanKind {
-    type Decl = bool;
-    type C = Fmi2Boolean;
+    kind_items!(
+        bool,
+        Fmi2Boolean,
+        "Boolean",
+        GetBoolean,
+        SetBoolean,
+        booleans
+    );
     type In<'a> = Fmi2Boolean;
     type Stored = bool;
-    const TYPE: &'static str = "Boolean";
-    const GET: Function = Function::GetBoolean;
-    const SET: Function = Function::SetBoolean;
-    fn variables(d: &'static ModelDescription) -> &'static [Variable<bool>] {
-        d.booleans
-    }
     fn get(values: &Values, i: usize) -> Fmi2Boolean {
         if values.booleans[i] {
             FMI2_TRUE
@@ -835,16 +846,16 @@ impl Kind for BooleanKind {
 
 struct StringKind;
 impl Kind for StringKind {
-    type Decl = &'static str;
-    type C = *const c_char;
+    kind_items!(
+        &'static str,
+        *const c_char,
+        "String",
+        GetString,
+        SetString,
+        strings
+    );
     type In<'a> = Option<&'a CStr>;
     type Stored = String;
-    const TYPE: &'static str = "String";
-    const GET: Function = Function::GetString;
-    const SET: Function = Function::SetString;
-    fn variables(d: &'static ModelDescription) -> &'static [Variable<&'static str>] {
-        d.strings
-    }
     fn get(values: &Values, i: usize) -> *const c_char {
         values.strings[i].as_ptr()
     }
