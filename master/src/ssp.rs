@@ -489,6 +489,49 @@ mod tests {
     }
 
     #[test]
+    fn ssv_files_and_system_level_bindings() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(
+            dir.path().join("gains.ssv"),
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="gains">
+  <ssv:Parameters>
+    <ssv:Parameter name="gain.k"><ssv:Real value="-3.5"/></ssv:Parameter>
+    <ssv:Parameter name="int.x0"><ssv:Real value="4"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>"#,
+        )
+        .unwrap();
+        let ssd = SSD.replace(
+            "    <ssd:Elements>",
+            "    <ssd:ParameterBindings><ssd:ParameterBinding source=\"gains.ssv\"/></ssd:ParameterBindings>\n    <ssd:Elements>",
+        );
+        let p = dir.path().join("sys.ssd");
+        std::fs::write(&p, ssd).unwrap();
+        let s = load(&p).unwrap();
+        let int = &s.components[0];
+        assert_eq!(
+            int.parameters.last().unwrap(),
+            &(
+                "x0".to_owned(),
+                ParameterValue {
+                    kind: "Real".into(),
+                    value: "4".into()
+                }
+            )
+        );
+        assert_eq!(s.components[1].parameters[0].0, "k");
+        assert_eq!(s.components[1].parameters[0].1.value, "-3.5");
+        std::fs::write(dir.path().join("gains.ssv"), "<nope/>").unwrap();
+        assert!(
+            load(&p)
+                .unwrap_err()
+                .to_string()
+                .contains("not <ssv:ParameterSet>")
+        );
+    }
+
+    #[test]
     fn errors_name_the_file_and_line() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("bad.ssd");
