@@ -59,10 +59,13 @@ def test_exports_exactly_the_fmi2_cs_functions(fmu):
 
 
 def test_default_experiment_runs_as_co_simulation(fmu):
+    """The default experiment's step size, for at most 2 s (fmpy steps in
+    Python; the full experiments run through armc), every output finite."""
     md = read_model_description(str(fmu))
-    result = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation")
-    assert result["time"][-1] == float(md.defaultExperiment.stopTime)
+    stop = min(float(md.defaultExperiment.stopTime), 2.0)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    result = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=stop, output=outputs)
+    assert abs(result["time"][-1] - stop) < 1e-9
     for name in outputs:
         assert all(abs(x) < 1e300 for x in result[name]), name
 

@@ -1,0 +1,200 @@
+//! The FMU declaration: variables from `modeldescriptions/HeartMotion.xml`
+//! (generated), the model is [`Generator`]. No inputs: every output depends on
+//! the parameters and the time only.
+
+use std::cell::RefCell;
+
+use armc_fmi2::{
+    Environment, Model, ModelDescription, Phase, RealRef, StateError, StateReader, StateWriter,
+    StepError, Values,
+};
+
+use crate::generator::{Config, Generator};
+use crate::interpolate::Interpolation;
+use crate::replay;
+
+include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+
+/// Preview samples at most.
+pub const MAX_PREVIEW: usize = 200;
+
+/// The HeartMotion model.
+#[derive(Clone, Debug)]
+pub struct HeartMotion {
+    env: Environment,
+    /// Generated lazily while outputs are computed, hence the cell.
+    generator: RefCell<Option<Generator>>,
+    time: f64,
+    interpolation: Interpolation,
+    preview_length: usize,
+    preview_step: f64,
+}
+
+const POSITION: [RealRef; 3] = [vr::POSITIONX, vr::POSITIONY, vr::POSITIONZ];
+const BREATHING: [RealRef; 3] = [vr::BREATHINGX, vr::BREATHINGY, vr::BREATHINGZ];
+const HEARTBEAT: [RealRef; 3] = [vr::HEARTBEATX, vr::HEARTBEATY, vr::HEARTBEATZ];
+/// The first preview variable of each axis; the 200 of an axis are consecutive.
+const PREVIEW: [RealRef; 3] = [vr::PREVIEWX1, vr::PREVIEWY1, vr::PREVIEWZ1];
+
+fn config(v: &Values) -> Result<Config, String> {
+    let ectopic_times = v
+        .string(vr::ECTOPICTIMES)
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| {
+            s.parse::<f64>()
+                .ok()
+                .filter(|t| t.is_finite())
+                .ok_or_else(|| format!("ectopicTimes: '{s}' is not a time in seconds"))
+        })
+        .collect::<Result<Vec<f64>, String>>()?;
+    Ok(Config {
+        seed: v[vr::SEED] as u32 as u64,
+        heart_rate: v[vr::HEARTRATE],
+        heart_rate_std: v[vr::HEARTRATESTD],
+        respiration_rate: v[vr::RESPIRATIONRATE],
+        lf_hf_ratio: v[vr::LFHFRATIO],
+        electromechanical_delay: v[vr::ELECTROMECHANICALDELAY],
+        breathing_rms: v[vr::BREATHINGRMS],
+        heartbeat_rms: v[vr::HEARTBEATRMS],
+        amplitude_modulation: v[vr::AMPLITUDEMODULATION],
+        noise_std: v[vr::NOISESTD],
+        outlier_rate: v[vr::OUTLIERRATE],
+        outlier_magnitude: v[vr::OUTLIERMAGNITUDE],
+        ectopic_rate: v[vr::ECTOPICRATE],
+        ectopic_times,
+        sample_rate: v[vr::SAMPLERATE],
+    })
+}
+
+impl HeartMotion {
+    fn build(&self, v: &Values) -> Result<Generator, String> {
+        let c = config(v)?;
+        let file = v.string(vr::REPLAYFILE).trim().to_owned();
+        if file.is_empty() {
+            return Generator::synthetic(&c);
+        }
+        let path = replay::resolve(&file, self.env.resource_dir.as_deref())?;
+        if path.extension().is_some_and(|e| e == "hea") {
+            replay::wfdb(&c, &path, v.string(vr::ECGCHANNEL))
+        } else {
+            replay::csv(&c, &path)
+        }
+    }
+}
+
+impl Model for HeartMotion {
+    const STATE_VERSION: u32 = 1;
+
+    fn description() -> &'static ModelDescription {
+        &MODEL_DESCRIPTION
+    }
+
+    fn instantiate(env: &Environment) -> Result<Self, String> {
+        Ok(HeartMotion {
+            env: env.clone(),
+            generator: RefCell::new(None),
+            time: 0.0,
+            interpolation: Interpolation::Cubic,
+            preview_length: 0,
+            preview_step: 0.0005,
+        })
+    }
+
+    fn configure(&mut self, v: &Values, phase: Phase, time: f64) -> Result<(), String> {
+        if phase != Phase::Initialization {
+            return Ok(());
+        }
+        if time < 0.0 {
+            return Err(format!(
+                "the start time {time} s is negative; the motion starts at t = 0"
+            ));
+        }
+        self.interpolation = Interpolation::from_code(v[vr::INTERPOLATION])
+            .ok_or("interpolation must be 0, 1 or 2")?;
+        self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
+        self.preview_step = v[vr::PREVIEWSTEP];
+        self.time = time;
+        *self.generator.borrow_mut() = Some(self.build(v)?);
+        Ok(())
+    }
+
+    fn calculate_values(&self, v: &mut Values) {
+        let mut g = self.generator.borrow_mut();
+        let Some(g) = g.as_mut() else { return };
+        let t = self.time;
+        let s = g.at(t, self.interpolation);
+        for i in 0..3 {
+            v[POSITION[i]] = s.position[i];
+            v[BREATHING[i]] = s.breathing[i];
+            v[HEARTBEAT[i]] = s.heartbeat[i];
+        }
+        v[vr::ECG] = s.ecg;
+        let truth = g.truth(t);
+        v[vr::LASTRTIME] = truth.last_r;
+        v[vr::LASTPTIME] = truth.last_p;
+        v[vr::LASTTTIME] = truth.last_t;
+        v[vr::CARDIACPHASE] = truth.phase;
+        v[vr::BEATINDEX] = truth.beat_index.clamp(-1, i32::MAX as i64) as i32;
+        v[vr::ECTOPIC] = truth.ectopic;
+        for j in 0..MAX_PREVIEW {
+            let p = if j < self.preview_length {
+                let f = g.at(t + (j + 1) as f64 * self.preview_step, self.interpolation);
+                [0, 1, 2].map(|i| f.breathing[i] + f.heartbeat[i])
+            } else {
+                [0.0; 3]
+            };
+            for i in 0..3 {
+                v[RealRef(PREVIEW[i].0 + j as u32)] = p[i];
+            }
+        }
+    }
+
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), StepError> {
+        self.time = t + h;
+        if let Some(g) = self.generator.borrow_mut().as_mut() {
+            // Cubic delivery at t needs the sample before the one at or before t.
+            let j = (self.time * g.sample_rate()).floor() as usize;
+            g.forget_before(j.saturating_sub(2));
+        }
+        self.calculate_values(v);
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.put_f64(self.time);
+        let g = self.generator.borrow();
+        w.put_bool(g.is_some());
+        if let Some(g) = g.as_ref() {
+            let (generated, base, beats) = g.progress();
+            for n in [generated, base, beats] {
+                w.put_u64(n as u64);
+            }
+        }
+    }
+
+    fn load(&mut self, v: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.time = r.f64("time")?;
+        self.interpolation = Interpolation::from_code(v[vr::INTERPOLATION])
+            .ok_or_else(|| StateError("interpolation must be 0, 1 or 2".into()))?;
+        self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
+        self.preview_step = v[vr::PREVIEWSTEP];
+        let generator = if r.bool("generator present")? {
+            let generated = r.u64("samples generated")? as usize;
+            let base = r.u64("window start")? as usize;
+            let beats = r.u64("beats generated")? as usize;
+            // The generator is a deterministic function of the parameters and
+            // these counts: rebuilding it reproduces the saved one bit for bit.
+            let mut g = self.build(v).map_err(StateError)?;
+            g.restore_progress((generated, base, beats));
+            Some(g)
+        } else {
+            None
+        };
+        *self.generator.borrow_mut() = generator;
+        Ok(())
+    }
+}
+
+armc_fmi2::export_fmu!(HeartMotion);

@@ -1,0 +1,220 @@
+//! Replay sources: a CSV recording of the motion (`time,x,y,z[,ecg]`), or a
+//! WFDB record whose ECG channel is replayed and whose annotated beats drive
+//! the motion model.
+
+use std::path::{Path, PathBuf};
+
+use crate::beats::Beat;
+use crate::generator::{Config, Generator, Sample};
+
+/// Ventricular beats (annotation symbols) alter the contraction.
+fn is_ventricular(symbol: &str) -> bool {
+    matches!(symbol, "V" | "E" | "F")
+}
+
+/// Finds `name`: absolute, in `resources`, or relative to the working directory.
+pub fn resolve(name: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
+    let p = Path::new(name);
+    let mut tried = Vec::new();
+    if p.is_absolute() {
+        tried.push(p.to_owned());
+    } else {
+        if let Some(r) = resources {
+            tried.push(r.join(p));
+        }
+        tried.push(p.to_owned());
+    }
+    tried.iter().find(|c| c.is_file()).cloned().ok_or_else(|| {
+        let t: Vec<String> = tried.iter().map(|c| c.display().to_string()).collect();
+        format!(
+            "replayFile '{name}' not found (looked for {})",
+            t.join(", ")
+        )
+    })
+}
+
+/// A WFDB record: channel `channel` of `hea`, beats from the `.atr` beside it.
+pub fn wfdb(c: &Config, hea: &Path, channel: &str) -> Result<Generator, String> {
+    let record = armc_wfdb::Record::read(hea).map_err(|e| e.to_string())?;
+    let i = record.signal(channel).map_err(|e| e.to_string())?;
+    let atr = hea.with_extension("atr");
+    let annotations = armc_wfdb::read_annotations(&atr)
+        .map_err(|e| format!("{e} (the beats that drive the motion)"))?;
+    let fs = record.header.fs;
+    let beats: Vec<Beat> = annotations
+        .iter()
+        .filter(|a| armc_wfdb::is_beat(a.symbol()))
+        .map(|a| Beat {
+            r_time: a.sample as f64 / fs,
+            ectopic: is_ventricular(a.symbol()),
+        })
+        .collect();
+    Generator::replayed_ecg(c, fs, record.physical(i), beats)
+        .map_err(|e| format!("{}: {e}", atr.display()))
+}
+
+/// Zero-phase Gaussian low-pass (σ = `sigma` samples), weights renormalised at
+/// the edges: the breathing part of a recorded motion.
+pub fn gaussian_smooth(x: &[f64], sigma: f64) -> Vec<f64> {
+    let r = (4.0 * sigma).ceil() as isize;
+    let w: Vec<f64> = (-r..=r)
+        .map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp())
+        .collect();
+    (0..x.len() as isize)
+        .map(|i| {
+            let (mut s, mut ws) = (0.0, 0.0);
+            for (k, wk) in (-r..=r).zip(&w) {
+                let j = i + k;
+                if j >= 0 && (j as usize) < x.len() {
+                    s += wk * x[j as usize];
+                    ws += wk;
+                }
+            }
+            s / ws
+        })
+        .collect()
+}
+
+/// Breathing is split off a recorded motion by a zero-phase Gaussian low-pass
+/// with σ = 0.25 s: it passes 84 % of 0.37 Hz and 0.7 % of 2 Hz.
+pub const SPLIT_SIGMA: f64 = 0.25;
+
+/// A CSV recording: columns `time`, `x`, `y`, `z`, optional `ecg`, uniformly sampled.
+pub fn csv(c: &Config, path: &Path) -> Result<Generator, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let err = |m: String| format!("{}: {m}", path.display());
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+    let (_, header) = lines
+        .next()
+        .ok_or_else(|| err("the file is empty".into()))?;
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let col = |n: &str| names.iter().position(|c| *c == n);
+    let need = |n: &str| {
+        col(n).ok_or_else(|| {
+            err(format!(
+                "no column '{n}' (columns: {}); need time, x, y, z and optionally ecg",
+                names.join(", ")
+            ))
+        })
+    };
+    let (ti, xi, yi, zi) = (need("time")?, need("x")?, need("y")?, need("z")?);
+    let ei = col("ecg");
+    let mut rows: Vec<[f64; 5]> = Vec::new();
+    for (n, line) in lines {
+        let f: Vec<&str> = line.split(',').map(str::trim).collect();
+        let num = |i: usize| -> Result<f64, String> {
+            f.get(i)
+                .and_then(|s| s.parse::<f64>().ok())
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    err(format!(
+                        "line {}: column {} is not a finite number",
+                        n + 1,
+                        names[i]
+                    ))
+                })
+        };
+        rows.push([
+            num(ti)?,
+            num(xi)?,
+            num(yi)?,
+            num(zi)?,
+            ei.map(num).transpose()?.unwrap_or(0.0),
+        ]);
+    }
+    if rows.len() < 2 {
+        return Err(err(format!(
+            "{} data rows; at least two are needed",
+            rows.len()
+        )));
+    }
+    let dt = rows[1][0] - rows[0][0];
+    if dt.is_nan() || dt <= 0.0 {
+        return Err(err("time does not increase".into()));
+    }
+    if rows[0][0].abs() > 1e-9 {
+        return Err(err(format!(
+            "time starts at {} s; the recording must start at 0",
+            rows[0][0]
+        )));
+    }
+    for (k, r) in rows.iter().enumerate() {
+        if (r[0] - k as f64 * dt).abs() > 1e-6 * dt.max(1.0) {
+            return Err(err(format!(
+                "row {} is at {} s, not at {} s: the recording must be uniformly sampled",
+                k + 2,
+                r[0],
+                k as f64 * dt
+            )));
+        }
+    }
+    let fs = 1.0 / dt;
+    let axis = |i: usize| -> Vec<f64> { rows.iter().map(|r| r[i]).collect() };
+    let (x, y, z) = (axis(1), axis(2), axis(3));
+    let smooth: Vec<Vec<f64>> = [&x, &y, &z]
+        .iter()
+        .map(|v| gaussian_smooth(v, SPLIT_SIGMA * fs))
+        .collect();
+    let samples = (0..rows.len())
+        .map(|k| {
+            let position = [x[k], y[k], z[k]];
+            let breathing = [smooth[0][k], smooth[1][k], smooth[2][k]];
+            Sample {
+                position,
+                breathing,
+                heartbeat: [0, 1, 2].map(|i| position[i] - breathing[i]),
+                ecg: rows[k][4],
+            }
+        })
+        .collect();
+    Generator::replayed_motion(c, fs, samples, ei.is_some())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn smoothing_keeps_constants_and_means() {
+        let x = vec![3.0; 50];
+        assert!(
+            gaussian_smooth(&x, 4.0)
+                .iter()
+                .all(|v| (v - 3.0).abs() < 1e-12)
+        );
+        let step: Vec<f64> = (0..100).map(|k| if k < 50 { 0.0 } else { 1.0 }).collect();
+        let s = gaussian_smooth(&step, 3.0);
+        assert!(
+            (s[49] + s[50] - 1.0).abs() < 1e-9,
+            "symmetric about the step"
+        );
+    }
+
+    #[test]
+    fn csv_errors_say_what_is_wrong() {
+        let d = std::env::temp_dir().join(format!("hm-csv-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let p = d.join("m.csv");
+        std::fs::write(&p, "time,x,y\n0,1,2\n").unwrap();
+        assert!(
+            csv(&Config::default(), &p)
+                .unwrap_err()
+                .contains("no column 'z'")
+        );
+        std::fs::write(&p, "time,x,y,z\n0,1,2,3\n0.1,1,2,3\n0.25,1,2,3\n").unwrap();
+        assert!(
+            csv(&Config::default(), &p)
+                .unwrap_err()
+                .contains("uniformly sampled")
+        );
+        assert!(
+            resolve("nope.csv", Some(&d))
+                .unwrap_err()
+                .contains("not found")
+        );
+        std::fs::remove_dir_all(&d).ok();
+    }
+}

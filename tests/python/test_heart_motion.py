@@ -1,0 +1,118 @@
+"""HeartMotion through the master (armc run) against Bebek (2008) section 2.2,
+its statistics recomputed here with numpy and scipy (independently of the Rust
+heart-stats), and the replay of MIT-BIH record 119 against the record decoded
+here from its format-212 bytes."""
+
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+from scipy import signal
+
+from conftest import ROOT
+
+TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+DATA = pathlib.Path(os.environ.get("ARMC_DATA_DIR", ROOT.parent / "shared" / "data"))
+AXES = "XYZ"
+
+
+def armc(args, out):
+    subprocess.run([str(TARGET / "release" / "armc"), "run", *map(str, args), "--out", str(out)],
+                   check=True, capture_output=True)
+    with open(out / "results.csv") as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(out / "results.csv", delimiter=",", skiprows=1)
+    return {h: data[:, i] for i, h in enumerate(header)}
+
+
+def record(names):
+    return [a for n in names for a in ("--record", f"heart.{n}")]
+
+
+def rms_peak(v):
+    d = np.linalg.norm(v - v.mean(axis=0), axis=1)
+    return np.sqrt(np.mean(d ** 2)), d.max()
+
+
+def test_sixty_seconds_reproduce_section_2_2(tmp_path):
+    cols = [f"{k}{a}" for k in ("position", "breathing", "heartbeat") for a in AXES] + ["lastRTime"]
+    r = armc([ROOT / "systems" / "heart_motion.ssd", *record(cols)], tmp_path)
+    fs = 1.0 / (r["time"][1] - r["time"][0])
+    assert abs(fs - 257.0) < 1e-6
+    pos = np.column_stack([r[f"heart.position{a}"] for a in AXES])
+    br = np.column_stack([r[f"heart.breathing{a}"] for a in AXES])
+    hb = np.column_stack([r[f"heart.heartbeat{a}"] for a in AXES])
+    rms, peak = rms_peak(pos)
+    r_times = np.unique(r["heart.lastRTime"][r["heart.lastRTime"] >= 0])
+    hr = 60.0 * (len(r_times) - 1) / (r_times[-1] - r_times[0])
+    f, p = signal.periodogram(pos, fs=fs, axis=0)
+    p = p.sum(axis=1)
+
+    def peak_in(lo, hi):
+        m = (f >= lo) & (f <= hi)
+        return f[m][np.argmax(p[m])]
+
+    # Above 26 Hz: a zero-phase 8th-order Butterworth low-pass (scipy), not the
+    # FFT mask of the Rust side.
+    sos = signal.butter(8, 26.0, fs=fs, output="sos")
+    low = signal.sosfiltfilt(sos, pos, axis=0)
+    residual = np.sqrt(np.mean(np.sum((pos - low) ** 2, axis=1)))
+    measured = {
+        "mean heart rate (bpm)": (hr, 120.0),
+        "peak displacement (mm)": (peak, 12.1),
+        "RMS (mm)": (rms, 5.1),
+        "breathing RMS (mm)": (rms_peak(br)[0], 2.86),
+        "heartbeat RMS (mm)": (rms_peak(hb)[0], 4.18),
+        "breathing peak (Hz)": (peak_in(0.1, 1.0), 0.37),
+        "heartbeat peak (Hz)": (peak_in(1.5, 2.5), 2.0),
+        "harmonic peak (Hz)": (peak_in(3.5, 4.5), 4.0),
+        "above 26 Hz (mm)": (residual, 0.273),
+    }
+    for name, (m, target) in measured.items():
+        assert abs(m / target - 1.0) <= 0.10, f"{name}: {m} against {target}"
+    # The Rust table says the same (exit code 0: every row within 10 %).
+    out = subprocess.run([str(TARGET / "release" / "heart-stats"), str(tmp_path / "results.csv")],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+
+
+def read_212(path, n, channels=2):
+    """The first n frames of a format-212 file: two 12-bit samples in 3 bytes."""
+    b = np.fromfile(path, dtype=np.uint8, count=3 * n * channels // 2).astype(np.int32)
+    s0 = b[0::3] | ((b[1::3] & 0x0F) << 8)
+    s1 = b[2::3] | ((b[1::3] & 0xF0) << 4)
+    s = np.empty(2 * len(s0), dtype=np.int32)
+    s[0::2], s[1::2] = s0, s1
+    s[s >= 2048] -= 4096
+    return s.reshape(-1, channels)
+
+
+def test_mitdb_119_replay_gives_the_record_and_its_beats(tmp_path):
+    hea = DATA / "mitdb-ds1" / "119.hea"
+    if not hea.is_file():
+        pytest.skip(f"no test data at {DATA} (set ARMC_DATA_DIR)")
+    r = armc([ROOT / "systems" / "heart_motion.ssd", "--set", f"heart.replayFile={hea}", "--set", "heart.ecgChannel=MLII",
+              "--step", repr(1 / 360), "--stop-time", "20",
+              *record(["ecg", "lastRTime", "ectopic", "heartbeatZ", "beatIndex"])], tmp_path)
+    n = len(r["time"])
+    assert n == 7201
+    # The header: gain 200 adu/mV, baseline 1024.
+    expected = (read_212(hea.with_suffix(".dat"), n)[:, 0] - 1024) / 200.0
+    np.testing.assert_array_equal(r["heart.ecg"], expected)
+    # Record 119 is ventricular bigeminy in stretches: R peaks alternate short
+    # and long intervals, and PVCs are flagged.
+    r_times = np.unique(r["heart.lastRTime"][r["heart.lastRTime"] >= 0])
+    assert len(r_times) > 15
+    assert r["heart.ectopic"].max() == 1.0
+    # Motion follows the beats: each beat moves the heart, a PVC less.
+    hb = r["heart.heartbeatZ"]
+    excursions, flags = [], []
+    for t0, t1 in zip(r_times[:-1], r_times[1:]):
+        m = (r["time"] >= t0) & (r["time"] < t1)
+        excursions.append(np.ptp(hb[(r["time"] >= t0 + 0.175) & (r["time"] < t1 + 0.175)]))
+        flags.append(r["heart.ectopic"][m][0])
+    excursions, flags = np.array(excursions), np.array(flags)
+    if flags.any() and (~flags.astype(bool)).any():
+        assert excursions[flags == 1].mean() < excursions[flags == 0].mean()
