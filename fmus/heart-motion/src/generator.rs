@@ -339,16 +339,17 @@ impl Generator {
     /// Advances the ECG model by `dt` and returns the raw z.
     fn advance_ecg_raw(&mut self, dt: f64) -> f64 {
         let (t0, resp) = (self.ecg_time, self.respiration);
-        let Ecg::Model {
-            z,
-            substeps,
-            normal,
-            ventricular,
-            wander,
-            ..
-        } = self.ecg.clone()
-        else {
-            return 0.0;
+        // Copy the model's small fields only (never a recorded channel).
+        let (z, substeps, normal, ventricular, wander) = match &self.ecg {
+            Ecg::Model {
+                z,
+                substeps,
+                normal,
+                ventricular,
+                wander,
+                ..
+            } => (*z, *substeps, *normal, *ventricular, *wander),
+            _ => return 0.0,
         };
         let h = dt / substeps as f64;
         let mut zz = z;
