@@ -1,0 +1,187 @@
+//! Beat-by-beat comparison of detections with reference annotations, as
+//! ANSI/AAMI EC57 and the WFDB program `bxb` do (NOTES section 4): a detection
+//! matches a reference beat within a window (150 ms), one to one, each
+//! reference taking its nearest detection; then Se = TP / (TP + FN),
+//! +P = TP / (TP + FP), DER = (FP + FN) / beats. Decision latency is the time
+//! from the reference R peak to the moment the matching detection was made.
+
+/// One detection: where the R peak was placed and when that was decided
+/// (sample indices at the record's rate).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Detection {
+    /// Estimated R-peak sample.
+    pub peak: u64,
+    /// The sample at which the detector decided.
+    pub decided: u64,
+}
+
+/// The outcome for one record.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Score {
+    /// Reference beats scored.
+    pub beats: u64,
+    /// Matched.
+    pub tp: u64,
+    /// Detections without a reference beat.
+    pub fp: u64,
+    /// Reference beats without a detection.
+    pub fn_: u64,
+    /// Decision latency of each match (s), from the reference R peak.
+    pub latencies: Vec<f64>,
+}
+
+impl Score {
+    /// Sensitivity TP / (TP + FN).
+    pub fn se(&self) -> f64 {
+        self.tp as f64 / (self.tp + self.fn_) as f64
+    }
+
+    /// Positive predictivity TP / (TP + FP).
+    pub fn ppv(&self) -> f64 {
+        self.tp as f64 / (self.tp + self.fp) as f64
+    }
+
+    /// Detection error rate (FP + FN) / beats.
+    pub fn der(&self) -> f64 {
+        (self.fp + self.fn_) as f64 / self.beats as f64
+    }
+
+    /// The q-quantile (0…1) of the latencies (s), nearest rank.
+    pub fn latency_quantile(&self, q: f64) -> f64 {
+        if self.latencies.is_empty() {
+            return f64::NAN;
+        }
+        let mut v = self.latencies.clone();
+        v.sort_by(f64::total_cmp);
+        let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
+        v[rank - 1]
+    }
+
+    /// Adds another record's counts.
+    pub fn add(&mut self, other: &Score) {
+        self.beats += other.beats;
+        self.tp += other.tp;
+        self.fp += other.fp;
+        self.fn_ += other.fn_;
+        self.latencies.extend_from_slice(&other.latencies);
+    }
+}
+
+/// Scores `detections` against `reference` beat samples (both ascending) at
+/// `fs`, with matching window `window` (s), counting only reference beats and
+/// detections at or after sample `from` (EC57 starts 5 minutes in).
+pub fn score(
+    reference: &[u64],
+    detections: &[Detection],
+    fs: f64,
+    window: f64,
+    from: u64,
+) -> Score {
+    let w = (window * fs).round() as i64;
+    let refs: Vec<i64> = reference
+        .iter()
+        .filter(|r| **r >= from)
+        .map(|r| *r as i64)
+        .collect();
+    let dets: Vec<Detection> = detections
+        .iter()
+        .filter(|d| d.peak >= from)
+        .copied()
+        .collect();
+    let mut s = Score {
+        beats: refs.len() as u64,
+        ..Score::default()
+    };
+    let (mut i, mut j) = (0, 0);
+    while i < refs.len() && j < dets.len() {
+        let d = dets[j].peak as i64;
+        let diff = d - refs[i];
+        if diff < -w {
+            s.fp += 1;
+            j += 1;
+        } else if diff > w {
+            s.fn_ += 1;
+            i += 1;
+        } else {
+            // Both within the window: the next detection may fit this
+            // reference better, or this detection the next reference.
+            let next_det_better = dets.get(j + 1).is_some_and(|n| {
+                (n.peak as i64 - refs[i]).abs() < diff.abs()
+                    && refs.get(i + 1).is_none_or(|r1| {
+                        (n.peak as i64 - refs[i]).abs() <= (n.peak as i64 - r1).abs()
+                    })
+            });
+            let next_ref_better = refs
+                .get(i + 1)
+                .is_some_and(|r1| (d - r1).abs() < diff.abs());
+            if next_det_better {
+                s.fp += 1;
+                j += 1;
+            } else if next_ref_better {
+                s.fn_ += 1;
+                i += 1;
+            } else {
+                s.tp += 1;
+                s.latencies
+                    .push((dets[j].decided as i64 - refs[i]) as f64 / fs);
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    s.fn_ += (refs.len() - i) as u64;
+    s.fp += (dets.len() - j) as u64;
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn det(peaks: &[u64], delay: u64) -> Vec<Detection> {
+        peaks
+            .iter()
+            .map(|p| Detection {
+                peak: *p,
+                decided: p + delay,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn perfect_and_shifted_detections() {
+        let r = [100, 460, 820, 1180];
+        let s = score(&r, &det(&[102, 455, 830, 1180], 36), 360.0, 0.15, 0);
+        assert_eq!((s.tp, s.fp, s.fn_, s.beats), (4, 0, 0, 4));
+        assert_eq!(s.der(), 0.0);
+        // 150 ms at 360 Hz is 54 samples: 55 off is a miss and a false detection.
+        let s = score(&r, &det(&[155, 460, 820, 1180], 36), 360.0, 0.15, 0);
+        assert_eq!((s.tp, s.fp, s.fn_), (3, 1, 1));
+        assert!((s.der() - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn one_to_one_with_the_nearest() {
+        // Two detections near one beat: one matches, one is false.
+        let s = score(&[1000, 2000], &det(&[990, 1010, 2000], 10), 360.0, 0.15, 0);
+        assert_eq!((s.tp, s.fp, s.fn_), (2, 1, 0));
+        // A detection between two close beats goes to the nearer one.
+        let s = score(&[1000, 1060], &det(&[1045], 10), 360.0, 0.15, 0);
+        assert_eq!((s.tp, s.fp, s.fn_), (1, 0, 1));
+        assert!(
+            (s.latencies[0] - (1055.0 - 1060.0) / 360.0).abs() < 1e-12,
+            "matched to 1060"
+        );
+    }
+
+    #[test]
+    fn scoring_start_and_rates() {
+        let s = score(&[10, 500, 900], &det(&[12, 900], 72), 360.0, 0.15, 400);
+        assert_eq!((s.beats, s.tp, s.fp, s.fn_), (2, 1, 0, 1));
+        assert_eq!((s.se(), s.ppv()), (0.5, 1.0));
+        assert!((s.latency_quantile(0.5) - 0.2).abs() < 1e-12);
+        let mut total = s.clone();
+        total.add(&s);
+        assert_eq!((total.beats, total.tp), (4, 2));
+    }
+}
