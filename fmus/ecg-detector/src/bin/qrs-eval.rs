@@ -1,0 +1,92 @@
+//! `qrs-eval DIR [RECORD...]`: runs the QRS detector directly (no FMU) on
+//! channel 0 of each record of DIR (default: the 22 DS1 records) and prints
+//! the beat-by-beat score of whole records (150 ms window). A development
+//! tool for the detector; the benchmark of issue 5 runs the FMU through the
+//! master.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use ecg_detector::qrs::{QrsDetector, Settings};
+use ecg_detector::score::{Detection, Score, score};
+
+const DS1: [&str; 22] = [
+    "101", "106", "108", "109", "112", "114", "115", "116", "118", "119", "122", "124", "201",
+    "203", "205", "207", "208", "209", "215", "220", "223", "230",
+];
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let dir = PathBuf::from(args.first().ok_or("usage: qrs-eval DIR [RECORD...]")?);
+    let records: Vec<String> = if args.len() > 1 {
+        args[1..].to_vec()
+    } else {
+        DS1.iter().map(|s| s.to_string()).collect()
+    };
+    let mut total = Score::default();
+    println!(
+        "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8} {:>8} {:>7} {:>8} {:>8}",
+        "record", "beats", "TP", "FP", "FN", "Se %", "+P %", "DER %", "lat50 ms", "lat95 ms"
+    );
+    for r in &records {
+        let rec =
+            armc_wfdb::Record::read(&dir.join(format!("{r}.hea"))).map_err(|e| e.to_string())?;
+        let fs = rec.header.fs;
+        let ann = armc_wfdb::read_annotations(&dir.join(format!("{r}.atr")))
+            .map_err(|e| e.to_string())?;
+        let reference: Vec<u64> = ann
+            .iter()
+            .filter(|a| armc_wfdb::is_beat(a.symbol()))
+            .map(|a| a.sample)
+            .collect();
+        let mut det = QrsDetector::new(fs, Settings::default());
+        let mut found = Vec::new();
+        for (i, x) in rec.physical(0).iter().enumerate() {
+            if let Some(q) = det.push(*x) {
+                found.push(Detection {
+                    peak: (q.peak * fs).round().max(0.0) as u64,
+                    decided: i as u64,
+                });
+            }
+        }
+        let s = score(&reference, &found, fs, 0.15, 0);
+        println!(
+            "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>7.2} {:>8.0} {:>8.0}",
+            r,
+            s.beats,
+            s.tp,
+            s.fp,
+            s.fn_,
+            100.0 * s.se(),
+            100.0 * s.ppv(),
+            100.0 * s.der(),
+            1000.0 * s.latency_quantile(0.5),
+            1000.0 * s.latency_quantile(0.95)
+        );
+        total.add(&s);
+    }
+    println!(
+        "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>7.2} {:>8.0} {:>8.0}",
+        "total",
+        total.beats,
+        total.tp,
+        total.fp,
+        total.fn_,
+        100.0 * total.se(),
+        100.0 * total.ppv(),
+        100.0 * total.der(),
+        1000.0 * total.latency_quantile(0.5),
+        1000.0 * total.latency_quantile(0.95)
+    );
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("qrs-eval: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
