@@ -1,52 +1,57 @@
 //! Causal QRS detection on the dyadic wavelet transform (after Bahoura et al.
-//! 1997 and Bebek 2008 section 4.3): a QRS complex makes a pair of modulus
-//! maxima of opposite sign at scale 2^4 (and 2^3) within a QRS width; the R
-//! peak is the zero crossing between them, the maximum of the smoothed signal.
+//! 1997 and Bebek 2008 section 4.3, with the decision rules of Pan and
+//! Tompkins 1985).
 //!
 //! The signal is resampled causally (linear interpolation) to the working rate
-//! of 250 Hz, for which the scales were chosen. Thresholds follow the QRS
-//! amplitudes seen (an exponential average), a refractory period stops double
-//! detections, and a candidate soon after a QRS with much smaller slopes is
-//! taken for a T wave. A decision is made when the second maximum of the pair
-//! is confirmed, one working sample after it: the latency is the scale's delay
-//! plus the half-width of the pair, never more than [`MAX_LATENCY`].
+//! of 250 Hz, for which the scales were chosen. At that rate the QRS complex
+//! holds its energy at scales 2^2 and 2^3 (about 25 and 12 Hz), P and T waves
+//! at 2^4 and 2^5: the feature `W_2^2² + W_2^3²`, integrated over 100 ms, rises
+//! for each QRS and hardly for P or T. Its peaks are classified against a
+//! threshold between the running signal and noise peak levels; a refractory
+//! period stops double detections, and a peak soon after a QRS with less than
+//! half its slope is taken for a T wave. A peak is decided when the feature has
+//! fallen to half of it: the latency is the integration window plus the
+//! fall, bounded by [`MAX_LATENCY`]. The R peak is the largest deviation of the
+//! signal from its local mean in the 150 ms before the feature's peak.
+
+use std::collections::VecDeque;
 
 use crate::wavelet::{Dyadic, LEVELS};
 
 /// The working rate (Hz).
 pub const WORKING_RATE: f64 = 250.0;
 /// No decision comes later than this after its R peak (s).
-pub const MAX_LATENCY: f64 = 0.3;
+pub const MAX_LATENCY: f64 = 0.4;
 
 /// Tunable settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {
-    /// A maximum counts at scale 2^4 if above this fraction of the QRS level.
+    /// Integration window of the feature (s).
+    pub window: f64,
+    /// Threshold between the noise (0) and signal (1) peak levels.
     pub threshold: f64,
-    /// The pair must also show at 2^3 above this fraction of its QRS level.
-    pub threshold_3: f64,
-    /// Longest pair separation (s): the QRS width.
-    pub pair_width: f64,
     /// No second QRS within this time (s).
     pub refractory: f64,
-    /// Candidates within this time after a QRS (s) ...
+    /// Peaks within this time after a QRS (s) ...
     pub t_window: f64,
-    /// ... with slopes below this fraction of that QRS are T waves.
+    /// ... with a slope below this fraction of that QRS are T waves.
     pub t_ratio: f64,
-    /// Weight of each new QRS in the level averages.
+    /// Weight of each new peak in the level averages.
     pub adapt: f64,
+    /// The R peak is searched this long before the feature's peak (s).
+    pub r_search: f64,
 }
 
 impl Default for Settings {
     fn default() -> Settings {
         Settings {
-            threshold: 0.3,
-            threshold_3: 0.25,
-            pair_width: 0.12,
+            window: 0.1,
+            threshold: 0.2,
             refractory: 0.2,
             t_window: 0.36,
             t_ratio: 0.5,
             adapt: 0.125,
+            r_search: 0.15,
         }
     }
 }
@@ -60,12 +65,6 @@ pub struct Qrs {
     pub decided: f64,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Extremum {
-    n: u64,
-    value: f64,
-}
-
 /// The streaming detector.
 #[derive(Clone, Debug, PartialEq)]
 pub struct QrsDetector {
@@ -75,14 +74,18 @@ pub struct QrsDetector {
     prev_input: f64,
     next_work: u64,
     wt: Dyadic,
-    w: [[f64; 3]; LEVELS],
     n: u64,
-    last: Option<Extremum>,
-    /// Largest |W_2^3| since the last significant extremum.
-    w3_since: f64,
-    level4: f64,
-    level3: f64,
-    learning_max: (f64, f64),
+    /// Recent working-rate samples, feature terms and slopes, for the window
+    /// and the R search.
+    x: VecDeque<f64>,
+    terms: VecDeque<f64>,
+    slopes: VecDeque<f64>,
+    integral: f64,
+    /// The running maximum of the feature since the last decision: (n, value, slope).
+    candidate: Option<(u64, f64, f64)>,
+    spk: f64,
+    npk: f64,
+    learning: (f64, f64),
     last_qrs: Option<(f64, f64)>,
 }
 
@@ -96,13 +99,15 @@ impl QrsDetector {
             prev_input: 0.0,
             next_work: 0,
             wt: Dyadic::new(),
-            w: [[0.0; 3]; LEVELS],
             n: 0,
-            last: None,
-            w3_since: 0.0,
-            level4: 0.0,
-            level3: 0.0,
-            learning_max: (0.0, 0.0),
+            x: VecDeque::new(),
+            terms: VecDeque::new(),
+            slopes: VecDeque::new(),
+            integral: 0.0,
+            candidate: None,
+            spk: 0.0,
+            npk: 0.0,
+            learning: (0.0, 0.0),
             last_qrs: None,
         }
     }
@@ -136,76 +141,89 @@ impl QrsDetector {
     }
 
     fn work(&mut self, v: f64) -> Option<Qrs> {
-        let w = self.wt.push(v);
-        for (k, wk) in w.iter().enumerate() {
-            self.w[k] = [self.w[k][1], self.w[k][2], *wk];
-        }
+        let w: [f64; LEVELS] = self.wt.push(v);
         let n = self.n;
         self.n += 1;
-        let (w3, w4) = (self.w[2], self.w[3]);
-        self.w3_since = self.w3_since.max(w3[2].abs());
-        let learning = (n as f64) < WORKING_RATE;
-        if learning {
-            self.learning_max = (
-                self.learning_max.0.max(w4[2].abs()),
-                self.learning_max.1.max(w3[2].abs()),
-            );
+        let keep = ((self.s.r_search + 0.3) * WORKING_RATE) as usize;
+        let win = (self.s.window * WORKING_RATE).round() as usize;
+        let term = w[1] * w[1] + w[2] * w[2];
+        self.x.push_back(v);
+        self.slopes.push_back(w[2].abs());
+        self.terms.push_back(term);
+        self.integral += term;
+        if self.terms.len() > win {
+            self.integral -= self.terms.pop_front().unwrap_or(0.0);
+        }
+        while self.x.len() > keep {
+            self.x.pop_front();
+            self.slopes.pop_front();
+        }
+        let f = self.integral.max(0.0);
+        // Learning: the first second sets the levels.
+        if (n as f64) < WORKING_RATE {
+            self.learning = (self.learning.0.max(f), self.learning.1 + f / WORKING_RATE);
             if n + 1 == WORKING_RATE as u64 {
-                self.level4 = 0.6 * self.learning_max.0;
-                self.level3 = 0.6 * self.learning_max.1;
+                self.spk = self.learning.0 / 3.0;
+                self.npk = self.learning.1 / 2.0;
             }
-        }
-        // A local extremum of W_2^4 at n − 1.
-        let (a, b, c) = (w4[0], w4[1], w4[2]);
-        if !((b > a && b >= c) || (b < a && b <= c)) || n < 2 {
             return None;
         }
-        if learning || b.abs() < self.s.threshold * self.level4 {
+        let slope_now = self
+            .slopes
+            .iter()
+            .rev()
+            .take(win)
+            .fold(0.0f64, |m, s| m.max(*s));
+        match self.candidate {
+            Some((_, peak, _)) if f > peak => self.candidate = Some((n, f, slope_now)),
+            None => self.candidate = Some((n, f, slope_now)),
+            _ => {}
+        }
+        let (pn, peak, slope) = self.candidate.expect("set above");
+        if f > 0.5 * peak {
             return None;
         }
-        let e = Extremum { n: n - 1, value: b };
-        let width = (self.s.pair_width * WORKING_RATE) as u64;
-        let pair = match self.last {
-            Some(l) if l.value.signum() != e.value.signum() && e.n - l.n <= width => Some(l),
-            Some(l)
-                if l.value.signum() == e.value.signum()
-                    && e.n - l.n <= width
-                    && l.value.abs() >= e.value.abs() =>
-            {
-                // Keep the larger maximum of the same sign.
-                return None;
-            }
-            _ => None,
-        };
-        let Some(first) = pair else {
-            self.last = Some(e);
-            self.w3_since = w3[2].abs();
-            return None;
-        };
-        self.last = None;
-        let slope3 = self.w3_since;
-        self.w3_since = 0.0;
-        if slope3 < self.s.threshold_3 * self.level3 {
-            return None;
-        }
-        // The zero crossing between the pair, at scale 2^4, less its delay.
-        let zc = first.n as f64
-            + (e.n - first.n) as f64 * first.value.abs() / (first.value.abs() + e.value.abs());
-        let peak = (zc - Dyadic::delay(4)) / WORKING_RATE;
-        let amp = first.value.abs().min(e.value.abs());
-        if let Some((t_last, amp_last)) = self.last_qrs {
-            if peak - t_last < self.s.refractory {
-                return None;
-            }
-            if peak - t_last < self.s.t_window && amp < self.s.t_ratio * amp_last {
-                return None;
-            }
-        }
+        // The feature has fallen to half of its peak: decide on that peak.
+        self.candidate = None;
+        let thr = self.npk + self.s.threshold * (self.spk - self.npk);
         let r = self.s.adapt;
-        self.level4 = (1.0 - r) * self.level4 + r * amp;
-        self.level3 = (1.0 - r) * self.level3 + r * slope3;
-        self.last_qrs = Some((peak, amp));
-        Some(Qrs { peak, decided: 0.0 })
+        // The R peak: the largest deviation from the local mean before the feature peak.
+        let back = (n - pn) as usize;
+        let span = (self.s.r_search * WORKING_RATE) as usize;
+        let len = self.x.len();
+        let lo = len.saturating_sub(back + span + 1);
+        let hi = len.saturating_sub(back);
+        let mean = self.x.range(lo..hi).sum::<f64>() / (hi - lo).max(1) as f64;
+        let (mut best, mut best_i) = (-1.0, hi.saturating_sub(1));
+        for i in lo..hi {
+            let d = (self.x[i] - mean).abs();
+            if d > best {
+                best = d;
+                best_i = i;
+            }
+        }
+        let r_n = n as f64 - (len - 1 - best_i) as f64;
+        let r_time = r_n / WORKING_RATE;
+        let is_qrs = peak > thr
+            && match self.last_qrs {
+                Some((t_last, s_last)) => {
+                    let dt = r_time - t_last;
+                    dt >= self.s.refractory
+                        && !(dt < self.s.t_window && slope < self.s.t_ratio * s_last)
+                }
+                None => true,
+            };
+        if is_qrs {
+            self.spk = (1.0 - r) * self.spk + r * peak;
+            self.last_qrs = Some((r_time, slope));
+            Some(Qrs {
+                peak: r_time,
+                decided: 0.0,
+            })
+        } else {
+            self.npk = (1.0 - r) * self.npk + r * peak;
+            None
+        }
     }
 }
 

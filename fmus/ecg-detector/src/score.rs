@@ -67,25 +67,51 @@ impl Score {
     }
 }
 
+/// The ventricular flutter/fibrillation episodes of an annotation file:
+/// sample intervals from each `[` to the following `]` (to the end if open).
+/// EC57, like `bxb`, does not score beats inside them.
+pub fn flutter_episodes(annotations: &[(u64, &str)]) -> Vec<(u64, u64)> {
+    let mut out = Vec::new();
+    let mut open = None;
+    for (sample, symbol) in annotations {
+        match *symbol {
+            "[" => open = open.or(Some(*sample)),
+            "]" => {
+                if let Some(start) = open.take() {
+                    out.push((start, *sample));
+                }
+            }
+            _ => {}
+        }
+    }
+    if let Some(start) = open {
+        out.push((start, u64::MAX));
+    }
+    out
+}
+
 /// Scores `detections` against `reference` beat samples (both ascending) at
 /// `fs`, with matching window `window` (s), counting only reference beats and
-/// detections at or after sample `from` (EC57 starts 5 minutes in).
+/// detections at or after sample `from` (EC57 starts 5 minutes in) and outside
+/// the `excluded` sample intervals (ventricular flutter, [`flutter_episodes`]).
 pub fn score(
     reference: &[u64],
     detections: &[Detection],
     fs: f64,
     window: f64,
     from: u64,
+    excluded: &[(u64, u64)],
 ) -> Score {
     let w = (window * fs).round() as i64;
+    let inside = |x: u64| excluded.iter().any(|(a, b)| (*a..=*b).contains(&x));
     let refs: Vec<i64> = reference
         .iter()
-        .filter(|r| **r >= from)
+        .filter(|r| **r >= from && !inside(**r))
         .map(|r| *r as i64)
         .collect();
     let dets: Vec<Detection> = detections
         .iter()
-        .filter(|d| d.peak >= from)
+        .filter(|d| d.peak >= from && !inside(d.peak))
         .copied()
         .collect();
     let mut s = Score {
@@ -151,11 +177,11 @@ mod tests {
     #[test]
     fn perfect_and_shifted_detections() {
         let r = [100, 460, 820, 1180];
-        let s = score(&r, &det(&[102, 455, 830, 1180], 36), 360.0, 0.15, 0);
+        let s = score(&r, &det(&[102, 455, 830, 1180], 36), 360.0, 0.15, 0, &[]);
         assert_eq!((s.tp, s.fp, s.fn_, s.beats), (4, 0, 0, 4));
         assert_eq!(s.der(), 0.0);
         // 150 ms at 360 Hz is 54 samples: 55 off is a miss and a false detection.
-        let s = score(&r, &det(&[155, 460, 820, 1180], 36), 360.0, 0.15, 0);
+        let s = score(&r, &det(&[155, 460, 820, 1180], 36), 360.0, 0.15, 0, &[]);
         assert_eq!((s.tp, s.fp, s.fn_), (3, 1, 1));
         assert!((s.der() - 0.5).abs() < 1e-12);
     }
@@ -163,10 +189,17 @@ mod tests {
     #[test]
     fn one_to_one_with_the_nearest() {
         // Two detections near one beat: one matches, one is false.
-        let s = score(&[1000, 2000], &det(&[990, 1010, 2000], 10), 360.0, 0.15, 0);
+        let s = score(
+            &[1000, 2000],
+            &det(&[990, 1010, 2000], 10),
+            360.0,
+            0.15,
+            0,
+            &[],
+        );
         assert_eq!((s.tp, s.fp, s.fn_), (2, 1, 0));
         // A detection between two close beats goes to the nearer one.
-        let s = score(&[1000, 1060], &det(&[1045], 10), 360.0, 0.15, 0);
+        let s = score(&[1000, 1060], &det(&[1045], 10), 360.0, 0.15, 0, &[]);
         assert_eq!((s.tp, s.fp, s.fn_), (1, 0, 1));
         assert!(
             (s.latencies[0] - (1055.0 - 1060.0) / 360.0).abs() < 1e-12,
@@ -176,10 +209,22 @@ mod tests {
 
     #[test]
     fn scoring_start_and_rates() {
-        let s = score(&[10, 500, 900], &det(&[12, 900], 72), 360.0, 0.15, 400);
+        let s = score(&[10, 500, 900], &det(&[12, 900], 72), 360.0, 0.15, 400, &[]);
         assert_eq!((s.beats, s.tp, s.fp, s.fn_), (2, 1, 0, 1));
         assert_eq!((s.se(), s.ppv()), (0.5, 1.0));
         assert!((s.latency_quantile(0.5) - 0.2).abs() < 1e-12);
+        // Nothing inside a flutter episode counts, beats nor detections.
+        let ep = flutter_episodes(&[(450, "["), (600, "!"), (650, "]"), (2000, "[")]);
+        assert_eq!(ep, vec![(450, 650), (2000, u64::MAX)]);
+        let f = score(
+            &[10, 500, 900, 2100],
+            &det(&[12, 510, 700, 900, 2100], 72),
+            360.0,
+            0.15,
+            0,
+            &ep,
+        );
+        assert_eq!((f.beats, f.tp, f.fp, f.fn_), (2, 2, 1, 0));
         let mut total = s.clone();
         total.add(&s);
         assert_eq!((total.beats, total.tp), (4, 2));

@@ -1,6 +1,7 @@
 //! `qrs-eval DIR [RECORD...]`: runs the QRS detector directly (no FMU) on
 //! channel 0 of each record of DIR (default: the 22 DS1 records) and prints
-//! the beat-by-beat score of whole records (150 ms window). A development
+//! the beat-by-beat score of whole records (150 ms window, ventricular
+//! flutter episodes excluded as bxb does). A development
 //! tool for the detector; the benchmark of issue 5 runs the FMU through the
 //! master.
 
@@ -49,7 +50,15 @@ fn run() -> Result<(), String> {
                 });
             }
         }
-        let s = score(&reference, &found, fs, 0.15, 0);
+        let marks: Vec<(u64, &str)> = ann.iter().map(|a| (a.sample, a.symbol())).collect();
+        let s = score(
+            &reference,
+            &found,
+            fs,
+            0.15,
+            0,
+            &ecg_detector::score::flutter_episodes(&marks),
+        );
         println!(
             "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>7.2} {:>8.0} {:>8.0}",
             r,
