@@ -6,10 +6,12 @@
 //! 2^4/2^5, P at 2^4. Every decision uses past samples only.
 //!
 //! Done so far: [`wavelet`], the causal à trous transform; [`score`], the
-//! beat-by-beat comparison of ANSI/AAMI EC57 (WFDB `bxb`); and a first causal
-//! QRS detector, [`qrs`], far from the target yet (whole-record DER
-//! 12 % on DS1, `qrs-eval`): the T/P waves of records 108 and 114 capture it.
-//! T and P detection, the cardiac-cycle model and the FMU follow.
+//! beat-by-beat comparison of ANSI/AAMI EC57 (WFDB `bxb`, ventricular flutter
+//! excluded); and a causal QRS detector, [`qrs`]: on the 22 DS1 records, whole
+//! records, DER 1.01 % (Se 99.45 %, +P 99.54 %), median decision latency
+//! 128 ms (`qrs-eval`), short of the 0.33 %: record 108's tall P waves
+//! make most of the false detections. T and P detection, the cardiac-cycle
+//! model and the FMU follow.
 
 pub mod qrs;
 pub mod score;

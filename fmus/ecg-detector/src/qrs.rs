@@ -46,7 +46,7 @@ impl Default for Settings {
     fn default() -> Settings {
         Settings {
             window: 0.1,
-            threshold: 0.2,
+            threshold: 0.18,
             refractory: 0.2,
             t_window: 0.36,
             t_ratio: 0.5,
