@@ -153,6 +153,17 @@ pub struct Generator {
     ecg_time: f64,
 }
 
+/// The motion model of a configuration.
+fn motion_model(c: &Config) -> MotionModel {
+    MotionModel::new(
+        c.respiration_rate,
+        c.breathing_rms,
+        c.heartbeat_rms,
+        c.amplitude_modulation,
+        c.electromechanical_delay,
+    )
+}
+
 fn positive(v: f64, what: &str) -> Result<f64, String> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
@@ -189,13 +200,7 @@ impl Generator {
             Rng::new(c.seed ^ 0xec70_91c0),
             first,
         );
-        let motion = Motion::Model(MotionModel::new(
-            c.respiration_rate,
-            c.breathing_rms,
-            c.heartbeat_rms,
-            c.amplitude_modulation,
-            c.electromechanical_delay,
-        ));
+        let motion = Motion::Model(motion_model(c));
         let ecg = Ecg::Model {
             z: 0.0,
             substeps: (2000.0 / fs).ceil().max(1.0) as usize,
@@ -220,13 +225,7 @@ impl Generator {
     ) -> Result<Generator, String> {
         positive(fs, "the record's sampling frequency")?;
         let beats = Beats::annotated(beats)?;
-        let motion = Motion::Model(MotionModel::new(
-            c.respiration_rate,
-            c.breathing_rms,
-            c.heartbeat_rms,
-            c.amplitude_modulation,
-            c.electromechanical_delay,
-        ));
+        let motion = Motion::Model(motion_model(c));
         Ok(Generator::assemble(
             fs,
             Some(beats),

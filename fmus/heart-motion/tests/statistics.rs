@@ -20,18 +20,23 @@ fn sixty_seconds(c: &Config) -> (f64, Vec<heart_motion::generator::Sample>, Vec<
     (fs, samples, r)
 }
 
-/// Every row of the section 2.2 table within 10 % of its target, with the
-/// default parameters over 60 s.
-#[test]
-fn default_sixty_seconds_match_section_2_2() {
-    let (fs, s, r) = sixty_seconds(&Config::default());
-    let rows = stats::table(
+/// The section 2.2 table of 60 s generated with `c`.
+fn table(c: &Config) -> Vec<stats::Row> {
+    let (fs, s, r) = sixty_seconds(c);
+    stats::table(
         fs,
         &s.iter().map(|x| x.position).collect::<Vec<_>>(),
         &s.iter().map(|x| x.breathing).collect::<Vec<_>>(),
         &s.iter().map(|x| x.heartbeat).collect::<Vec<_>>(),
         &r,
-    );
+    )
+}
+
+/// Every row of the section 2.2 table within 10 % of its target, with the
+/// default parameters over 60 s.
+#[test]
+fn default_sixty_seconds_match_section_2_2() {
+    let rows = table(&Config::default());
     println!("{}", stats::format(&rows));
     for row in &rows {
         assert!(
@@ -48,18 +53,10 @@ fn default_sixty_seconds_match_section_2_2() {
 #[test]
 fn other_seeds_match_section_2_2() {
     for seed in [2, 3, 17, 12345] {
-        let c = Config {
+        let rows = table(&Config {
             seed,
             ..Config::default()
-        };
-        let (fs, s, r) = sixty_seconds(&c);
-        let rows = stats::table(
-            fs,
-            &s.iter().map(|x| x.position).collect::<Vec<_>>(),
-            &s.iter().map(|x| x.breathing).collect::<Vec<_>>(),
-            &s.iter().map(|x| x.heartbeat).collect::<Vec<_>>(),
-            &r,
-        );
+        });
         for row in &rows {
             assert!(
                 (row.ratio() - 1.0).abs() <= 0.10,

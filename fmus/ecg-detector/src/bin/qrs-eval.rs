@@ -16,6 +16,23 @@ const DS1: [&str; 22] = [
     "203", "205", "207", "208", "209", "215", "220", "223", "230",
 ];
 
+/// One line of the table.
+fn row(name: &str, s: &Score) -> String {
+    format!(
+        "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>7.2} {:>8.0} {:>8.0}",
+        name,
+        s.beats,
+        s.tp,
+        s.fp,
+        s.fn_,
+        100.0 * s.se(),
+        100.0 * s.ppv(),
+        100.0 * s.der(),
+        1000.0 * s.latency_quantile(0.5),
+        1000.0 * s.latency_quantile(0.95)
+    )
+}
+
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let dir = PathBuf::from(args.first().ok_or("usage: qrs-eval DIR [RECORD...]")?);
@@ -59,34 +76,10 @@ fn run() -> Result<(), String> {
             0,
             &ecg_detector::score::flutter_episodes(&marks),
         );
-        println!(
-            "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>7.2} {:>8.0} {:>8.0}",
-            r,
-            s.beats,
-            s.tp,
-            s.fp,
-            s.fn_,
-            100.0 * s.se(),
-            100.0 * s.ppv(),
-            100.0 * s.der(),
-            1000.0 * s.latency_quantile(0.5),
-            1000.0 * s.latency_quantile(0.95)
-        );
+        println!("{}", row(r, &s));
         total.add(&s);
     }
-    println!(
-        "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>7.2} {:>8.0} {:>8.0}",
-        "total",
-        total.beats,
-        total.tp,
-        total.fp,
-        total.fn_,
-        100.0 * total.se(),
-        100.0 * total.ppv(),
-        100.0 * total.der(),
-        1000.0 * total.latency_quantile(0.5),
-        1000.0 * total.latency_quantile(0.95)
-    );
+    println!("{}", row("total", &total));
     Ok(())
 }
 
