@@ -40,6 +40,8 @@ pub struct Settings {
     pub adapt: f64,
     /// The R peak is searched this long before the feature's peak (s).
     pub r_search: f64,
+    /// The first this many seconds set the levels; nothing is detected in them.
+    pub learning: f64,
 }
 
 impl Default for Settings {
@@ -52,6 +54,7 @@ impl Default for Settings {
             t_ratio: 0.5,
             adapt: 0.125,
             r_search: 0.15,
+            learning: 0.7,
         }
     }
 }
@@ -159,10 +162,11 @@ impl QrsDetector {
             self.slopes.pop_front();
         }
         let f = self.integral.max(0.0);
-        // Learning: the first second sets the levels.
-        if (n as f64) < WORKING_RATE {
-            self.learning = (self.learning.0.max(f), self.learning.1 + f / WORKING_RATE);
-            if n + 1 == WORKING_RATE as u64 {
+        // Learning: the first seconds set the levels.
+        let learn = (self.s.learning * WORKING_RATE).round().max(1.0);
+        if (n as f64) < learn {
+            self.learning = (self.learning.0.max(f), self.learning.1 + f / learn);
+            if n + 1 == learn as u64 {
                 self.spk = self.learning.0 / 3.0;
                 self.npk = self.learning.1 / 2.0;
             }

@@ -28,6 +28,8 @@ pub struct Score {
     pub fn_: u64,
     /// Decision latency of each match (s), from the reference R peak.
     pub latencies: Vec<f64>,
+    /// Peak-time error of each match (s): detected − reference.
+    pub errors: Vec<f64>,
 }
 
 impl Score {
@@ -64,6 +66,15 @@ impl Score {
         self.fp += other.fp;
         self.fn_ += other.fn_;
         self.latencies.extend_from_slice(&other.latencies);
+        self.errors.extend_from_slice(&other.errors);
+    }
+
+    /// Mean and standard deviation of the peak-time errors (s).
+    pub fn error_mean_sd(&self) -> (f64, f64) {
+        let n = self.errors.len() as f64;
+        let mean = self.errors.iter().sum::<f64>() / n;
+        let var = self.errors.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+        (mean, var.sqrt())
     }
 }
 
@@ -150,6 +161,7 @@ pub fn score(
                 s.tp += 1;
                 s.latencies
                     .push((dets[j].decided as i64 - refs[i]) as f64 / fs);
+                s.errors.push((dets[j].peak as i64 - refs[i]) as f64 / fs);
                 i += 1;
                 j += 1;
             }
@@ -213,6 +225,11 @@ mod tests {
         assert_eq!((s.beats, s.tp, s.fp, s.fn_), (2, 1, 0, 1));
         assert_eq!((s.se(), s.ppv()), (0.5, 1.0));
         assert!((s.latency_quantile(0.5) - 0.2).abs() < 1e-12);
+        assert_eq!(s.errors.len(), 1);
+        assert!(
+            (s.error_mean_sd().0 - 0.0).abs() < 1e-12,
+            "900 detected at 900"
+        );
         // Nothing inside a flutter episode counts, beats nor detections.
         let ep = flutter_episodes(&[(450, "["), (600, "!"), (650, "]"), (2000, "[")]);
         assert_eq!(ep, vec![(450, 650), (2000, u64::MAX)]);
