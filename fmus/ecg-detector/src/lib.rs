@@ -24,6 +24,7 @@
 //! ecg-bench` through the master, and the comparison with peer detectors.
 
 pub mod qrs;
+pub mod resample;
 pub mod score;
 pub mod wavelet;
 pub mod waves;

@@ -16,6 +16,7 @@
 
 use std::collections::VecDeque;
 
+use crate::resample::Resampler;
 use crate::wavelet::{Dyadic, LEVELS};
 
 /// The working rate (Hz).
@@ -72,10 +73,7 @@ pub struct Qrs {
 #[derive(Clone, Debug, PartialEq)]
 pub struct QrsDetector {
     s: Settings,
-    fs: f64,
-    input_n: u64,
-    prev_input: f64,
-    next_work: u64,
+    resampler: Resampler,
     wt: Dyadic,
     n: u64,
     /// Recent working-rate samples, feature terms and slopes, for the window
@@ -97,10 +95,7 @@ impl QrsDetector {
     pub fn new(fs: f64, s: Settings) -> QrsDetector {
         QrsDetector {
             s,
-            fs,
-            input_n: 0,
-            prev_input: 0.0,
-            next_work: 0,
+            resampler: Resampler::new(fs),
             wt: Dyadic::new(),
             n: 0,
             x: VecDeque::new(),
@@ -117,29 +112,13 @@ impl QrsDetector {
 
     /// Pushes one input sample (mV); returns the QRS decided at it, if any.
     pub fn push(&mut self, x: f64) -> Option<Qrs> {
-        let t_in = self.input_n as f64 / self.fs;
-        let prev = if self.input_n == 0 {
-            x
-        } else {
-            self.prev_input
-        };
+        let (t_in, due) = self.resampler.push(x);
         let mut found = None;
-        // Working samples up to this input time, linearly interpolated.
-        while self.next_work as f64 / WORKING_RATE <= t_in + 1e-12 {
-            let tw = self.next_work as f64 / WORKING_RATE;
-            let u = if self.input_n == 0 {
-                1.0
-            } else {
-                1.0 - (t_in - tw) * self.fs
-            };
-            let v = prev + u.clamp(0.0, 1.0) * (x - prev);
-            self.next_work += 1;
+        for v in due {
             if let Some(q) = self.work(v) {
                 found = Some(Qrs { decided: t_in, ..q });
             }
         }
-        self.prev_input = x;
-        self.input_n += 1;
         found
     }
 

@@ -12,6 +12,7 @@
 use std::collections::VecDeque;
 
 use crate::qrs::{Qrs, QrsDetector, Settings, WORKING_RATE};
+use crate::resample::Resampler;
 use crate::wavelet::Dyadic;
 
 /// What a detection is.
@@ -72,16 +73,13 @@ impl Default for WaveSettings {
 pub struct WaveDetector {
     qrs: QrsDetector,
     s: WaveSettings,
-    fs: f64,
-    input_n: u64,
+    resampler: Resampler,
     /// Working-rate W_2^4 (index = working sample), the last few seconds.
     w4: VecDeque<f64>,
     /// Working-rate signal samples, aligned with `w4`'s indices minus the delay.
     xs: VecDeque<f64>,
     w4_start: u64,
     wt: Dyadic,
-    next_work: u64,
-    prev_input: f64,
     /// The last QRS (R time), its pair size at 2^4, and the T search pending.
     last_r: Option<f64>,
     qrs_size: f64,
@@ -99,14 +97,11 @@ impl WaveDetector {
         WaveDetector {
             qrs: QrsDetector::new(fs, qrs),
             s,
-            fs,
-            input_n: 0,
+            resampler: Resampler::new(fs),
             w4: VecDeque::new(),
             xs: VecDeque::new(),
             w4_start: 0,
             wt: Dyadic::new(),
-            next_work: 0,
-            prev_input: 0.0,
             last_r: None,
             qrs_size: 0.0,
             t_pending: None,
@@ -176,20 +171,8 @@ impl WaveDetector {
 
     /// Pushes one input sample; returns what was decided at it.
     pub fn push(&mut self, x: f64) -> Vec<Wave> {
-        let t_in = self.input_n as f64 / self.fs;
-        let prev = if self.input_n == 0 {
-            x
-        } else {
-            self.prev_input
-        };
-        while self.next_work as f64 / WORKING_RATE <= t_in + 1e-12 {
-            let tw = self.next_work as f64 / WORKING_RATE;
-            let u = if self.input_n == 0 {
-                1.0
-            } else {
-                1.0 - (t_in - tw) * self.fs
-            };
-            let v = prev + u.clamp(0.0, 1.0) * (x - prev);
+        let (t_in, due) = self.resampler.push(x);
+        for v in due {
             let w = self.wt.push(v);
             self.w4.push_back(w[3]);
             self.xs.push_back(v);
@@ -198,13 +181,11 @@ impl WaveDetector {
                 self.xs.pop_front();
                 self.w4_start += 1;
             }
-            self.next_work += 1;
         }
-        self.prev_input = x;
-        self.input_n += 1;
         let mut out = Vec::new();
         // The transform has reached signal time `now_signal`.
-        let now_signal = (self.next_work as f64 - 1.0 - Dyadic::delay(4) - 1.0) / WORKING_RATE;
+        let now_signal =
+            (self.resampler.working_samples() as f64 - 1.0 - Dyadic::delay(4) - 1.0) / WORKING_RATE;
         if let Some((a, b)) = self.t_pending
             && now_signal >= b
         {
