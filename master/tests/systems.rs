@@ -26,8 +26,15 @@ fn system(name: &str) -> PathBuf {
     root().join("tests/systems").join(name)
 }
 
+/// A fresh output directory, unique per call: tests run in parallel, and
+/// several run the same system.
 fn out_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("armc-master-test-{}-{name}", std::process::id()));
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let d = std::env::temp_dir().join(format!(
+        "armc-master-test-{}-{k}-{name}",
+        std::process::id()
+    ));
     let _ = std::fs::remove_dir_all(&d);
     d
 }
