@@ -8,10 +8,12 @@
 //! FMI call and the simulation time, keeping the results written so far.
 
 pub mod component;
+pub mod ecg_bench;
 pub mod error;
 pub mod file_inputs;
 pub mod fmu_log;
 pub mod info;
+pub mod parallel;
 pub mod plan;
 pub mod plot;
 pub mod results;

@@ -6,11 +6,10 @@
 use std::collections::BTreeSet;
 use std::io::Write;
 use std::path::Path;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::error::MasterError;
-use crate::simulation::{self, Assignment, Outcome, RunOptions};
+use crate::parallel;
+use crate::simulation::{self, Assignment, RunOptions};
 use crate::ssp::SystemSpec;
 
 /// One swept variable and its values.
@@ -88,32 +87,16 @@ pub fn sweep(
     let points = grid(axes);
     std::fs::create_dir_all(out)
         .map_err(|e| MasterError::system(format!("{}: {e}", out.display())))?;
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Outcome>>> =
-        Mutex::new((0..points.len()).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..jobs.max(1).min(points.len().max(1)) {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= points.len() {
-                        break;
-                    }
-                    let mut opts = base.clone();
-                    opts.sets.extend(points[i].iter().cloned());
-                    opts.out_dir = out.join("points").join(i.to_string());
-                    opts.instance_suffix = format!("#{i}");
-                    opts.progress = false;
-                    let outcome = simulation::run(system, &opts);
-                    results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(outcome);
-                }
-            });
-        }
+    let results = parallel::map(points.len(), jobs, |i| {
+        let mut opts = base.clone();
+        opts.sets.extend(points[i].iter().cloned());
+        opts.out_dir = out.join("points").join(i.to_string());
+        opts.instance_suffix = format!("#{i}");
+        opts.progress = false;
+        simulation::run(system, &opts)
     });
-    let results = results.into_inner().unwrap_or_else(|p| p.into_inner());
     let signals: BTreeSet<String> = results
         .iter()
-        .flatten()
         .flat_map(|o| o.summary.signals.keys().cloned())
         .collect();
     let path = out.join("sweep.csv");
@@ -133,7 +116,7 @@ pub fn sweep(
     text.push('\n');
     let mut failed = 0;
     for (i, (point, outcome)) in points.iter().zip(&results).enumerate() {
-        let o = outcome.as_ref().expect("every point ran");
+        let o = outcome;
         let mut row = vec![i.to_string()];
         row.extend(point.iter().map(|a| csv_field(&a.value)));
         let status = if o.error.is_some() { "failed" } else { "ok" };

@@ -23,8 +23,11 @@
 //! irregularity flag and confidence, period estimates, the FMU, `armc
 //! ecg-bench` through the master, and the comparison with peer detectors.
 
+pub mod cycle;
+pub mod detector;
+pub mod fmu;
+pub mod period;
 pub mod qrs;
 pub mod resample;
-pub mod score;
 pub mod wavelet;
 pub mod waves;

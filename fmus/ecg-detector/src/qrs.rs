@@ -163,7 +163,11 @@ impl QrsDetector {
             _ => {}
         }
         let (pn, peak, slope) = self.candidate.expect("set above");
-        if f > 0.5 * peak {
+        // The R peak lies at most `r_search` before the feature's peak: forcing
+        // the decision `MAX_LATENCY − r_search` after that peak bounds the latency.
+        let force =
+            (((MAX_LATENCY - self.s.r_search) * WORKING_RATE).floor() - 1.0).max(1.0) as u64;
+        if f > 0.5 * peak && n - pn < force {
             return None;
         }
         // The feature has fallen to half of its peak: decide on that peak.

@@ -26,6 +26,22 @@ pub enum Kind {
     P,
 }
 
+impl Kind {
+    /// The declared maximum decision latency (s): no decision on a wave comes
+    /// later than this after its peak. QRS: [`crate::qrs::MAX_LATENCY`]. T:
+    /// its window ends at most 450 ms after R and is decided once W_2^4 has
+    /// passed it (58 ms of filter delay, 2 samples of extremum test), at the
+    /// earliest 100 ms after R. P: decided with the next QRS, at least 50 ms
+    /// before which it lies.
+    pub fn max_latency(self) -> f64 {
+        match self {
+            Kind::Qrs => crate::qrs::MAX_LATENCY,
+            Kind::T => 0.45,
+            Kind::P => crate::qrs::MAX_LATENCY + 0.3,
+        }
+    }
+}
+
 /// One detected wave (times in seconds of the input).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wave {

@@ -2,8 +2,8 @@
 //! knows the exact R, T and P peak times: 60 s at 257 Hz, the dissertation's
 //! recording rate, scored beat by beat (150 ms window).
 
+use armc_wfdb::score::{Detection, score};
 use ecg_detector::qrs::Settings;
-use ecg_detector::score::{Detection, score};
 use ecg_detector::waves::{Kind, WaveDetector, WaveSettings};
 use heart_motion::generator::{Config, Generator};
 
@@ -29,7 +29,7 @@ fn synthetic_ecg_waves_are_found_at_their_true_times() {
             };
             // Every decision comes after its wave and within the declared latency.
             assert!(
-                w.decided >= w.peak - 1e-9 && w.decided - w.peak <= 0.6,
+                w.decided >= w.peak - 1e-9 && w.decided - w.peak <= w.kind.max_latency(),
                 "{w:?}"
             );
             found[k].push(Detection {

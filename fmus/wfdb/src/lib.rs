@@ -4,11 +4,13 @@
 //! (`../shared/data`): the header (`.hea`), signal files in format 212
 //! (MIT-BIH: two 12-bit samples packed in three bytes) and format 16 (LUDB:
 //! 16-bit little-endian), and annotation files in MIT format (`.atr`, and
-//! LUDB's per-lead `.i`, `.ii`, …). Formats as documented for the WFDB library
+//! LUDB's per-lead `.i`, `.ii`, …); and [`score`], the beat-by-beat comparison
+//! of detections with annotations that ANSI/AAMI EC57 and WFDB `bxb` make. Formats as documented for the WFDB library
 //! (Moody, *WFDB Applications Guide*, "header(5)", "signal(5)", "annot(5)").
 
 mod annotations;
 mod header;
+pub mod score;
 mod signals;
 
 pub use annotations::{Annotation, is_beat, read_annotations, symbol};

@@ -8,30 +8,13 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use armc_wfdb::score::{self, Detection, Score};
 use ecg_detector::qrs::{QrsDetector, Settings};
-use ecg_detector::score::{Detection, Score, score};
 
 const DS1: [&str; 22] = [
     "101", "106", "108", "109", "112", "114", "115", "116", "118", "119", "122", "124", "201",
     "203", "205", "207", "208", "209", "215", "220", "223", "230",
 ];
-
-/// One line of the table.
-fn row(name: &str, s: &Score) -> String {
-    format!(
-        "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>7.2} {:>8.0} {:>8.0}",
-        name,
-        s.beats,
-        s.tp,
-        s.fp,
-        s.fn_,
-        100.0 * s.se(),
-        100.0 * s.ppv(),
-        100.0 * s.der(),
-        1000.0 * s.latency_quantile(0.5),
-        1000.0 * s.latency_quantile(0.95)
-    )
-}
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -42,21 +25,14 @@ fn run() -> Result<(), String> {
         DS1.iter().map(|s| s.to_string()).collect()
     };
     let mut total = Score::default();
-    println!(
-        "{:>6} {:>6} {:>6} {:>5} {:>5} {:>8} {:>8} {:>7} {:>8} {:>8}",
-        "record", "beats", "TP", "FP", "FN", "Se %", "+P %", "DER %", "lat50 ms", "lat95 ms"
-    );
+    println!("{}", score::beat_header());
     for r in &records {
         let rec =
             armc_wfdb::Record::read(&dir.join(format!("{r}.hea"))).map_err(|e| e.to_string())?;
         let fs = rec.header.fs;
         let ann = armc_wfdb::read_annotations(&dir.join(format!("{r}.atr")))
             .map_err(|e| e.to_string())?;
-        let reference: Vec<u64> = ann
-            .iter()
-            .filter(|a| armc_wfdb::is_beat(a.symbol()))
-            .map(|a| a.sample)
-            .collect();
+        let reference = score::reference_beats(&ann);
         let mut det = QrsDetector::new(fs, Settings::default());
         let mut found = Vec::new();
         for (i, x) in rec.physical(0).iter().enumerate() {
@@ -68,18 +44,18 @@ fn run() -> Result<(), String> {
             }
         }
         let marks: Vec<(u64, &str)> = ann.iter().map(|a| (a.sample, a.symbol())).collect();
-        let s = score(
+        let s = score::score(
             &reference,
             &found,
             fs,
             0.15,
             0,
-            &ecg_detector::score::flutter_episodes(&marks),
+            &score::flutter_episodes(&marks),
         );
-        println!("{}", row(r, &s));
+        println!("{}", score::beat_row(r, &s));
         total.add(&s);
     }
-    println!("{}", row("total", &total));
+    println!("{}", score::beat_row("total", &total));
     Ok(())
 }
 

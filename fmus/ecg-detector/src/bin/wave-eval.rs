@@ -7,8 +7,8 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use armc_wfdb::score::{self, Detection, Score};
 use ecg_detector::qrs::Settings;
-use ecg_detector::score::{Detection, Score, score};
 use ecg_detector::waves::{Kind, WaveDetector, WaveSettings};
 
 fn run() -> Result<(), String> {
@@ -47,43 +47,16 @@ fn run() -> Result<(), String> {
             }
         }
         // Only the annotated stretch is scored.
-        let (first, last) = (
-            ann.first().map_or(0, |a| a.sample),
-            ann.last().map_or(0, |a| a.sample),
-        );
-        let margin = (0.15 * fs) as u64;
-        let excluded = [
-            (0, first.saturating_sub(margin + 1)),
-            (last + margin + 1, u64::MAX),
-        ];
+        let excluded = score::outside_annotations(&ann, fs, 0.15);
         for (k, (_, symbol, _)) in kinds.iter().enumerate() {
-            let reference: Vec<u64> = ann
-                .iter()
-                .filter(|a| a.symbol() == *symbol)
-                .map(|a| a.sample)
-                .collect();
+            let reference = score::annotated(&ann, symbol);
             found[k].sort_by_key(|d| d.peak);
-            totals[k].add(&score(&reference, &found[k], fs, 0.15, 0, &excluded));
+            totals[k].add(&score::score(&reference, &found[k], fs, 0.15, 0, &excluded));
         }
     }
-    println!(
-        "{:>5} {:>6} {:>6} {:>5} {:>5} {:>8} {:>8} {:>11} {:>9}",
-        "wave", "refs", "TP", "FP", "FN", "Se %", "+P %", "error ms", "SD ms"
-    );
+    println!("{}", score::wave_header());
     for ((_, _, name), s) in kinds.iter().zip(&totals) {
-        let (mean, sd) = s.error_mean_sd();
-        println!(
-            "{:>5} {:>6} {:>6} {:>5} {:>5} {:>8.2} {:>8.2} {:>11.1} {:>9.1}",
-            name,
-            s.beats,
-            s.tp,
-            s.fp,
-            s.fn_,
-            100.0 * s.se(),
-            100.0 * s.ppv(),
-            1000.0 * mean,
-            1000.0 * sd
-        );
+        println!("{}", score::wave_row(name, s));
     }
     Ok(())
 }

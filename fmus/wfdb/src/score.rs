@@ -78,6 +78,98 @@ impl Score {
     }
 }
 
+/// The reference beats of an annotation file: the samples of its beat
+/// annotations ([`crate::is_beat`]).
+pub fn reference_beats(annotations: &[crate::Annotation]) -> Vec<u64> {
+    annotations
+        .iter()
+        .filter(|a| crate::is_beat(a.symbol()))
+        .map(|a| a.sample)
+        .collect()
+}
+
+/// The samples of the annotations whose symbol is `symbol` (LUDB's wave
+/// peaks: `N` QRS, `t` T, `p` P).
+pub fn annotated(annotations: &[crate::Annotation], symbol: &str) -> Vec<u64> {
+    annotations
+        .iter()
+        .filter(|a| a.symbol() == symbol)
+        .map(|a| a.sample)
+        .collect()
+}
+
+/// The sample intervals outside the annotated stretch, first to last
+/// annotation widened by `window` (s) at `fs`: nothing there is scored
+/// (LUDB annotates only part of each record).
+pub fn outside_annotations(
+    annotations: &[crate::Annotation],
+    fs: f64,
+    window: f64,
+) -> Vec<(u64, u64)> {
+    let (first, last) = (
+        annotations.first().map_or(0, |a| a.sample),
+        annotations.last().map_or(0, |a| a.sample),
+    );
+    let margin = (window * fs) as u64;
+    vec![
+        (0, first.saturating_sub(margin + 1)),
+        (last + margin + 1, u64::MAX),
+    ]
+}
+
+/// The header of the beat table that [`beat_row`] fills.
+pub fn beat_header() -> String {
+    format!(
+        "{:>8} {:>6} {:>6} {:>5} {:>5} {:>7} {:>7} {:>6} {:>8} {:>8}",
+        "record", "beats", "TP", "FP", "FN", "Se %", "+P %", "DER %", "lat50 ms", "lat95 ms"
+    )
+}
+
+/// One line of the beat table: beats, TP, FP, FN, Se, +P, DER, median and
+/// 95th-percentile decision latency.
+pub fn beat_row(name: &str, s: &Score) -> String {
+    format!(
+        "{:>8} {:>6} {:>6} {:>5} {:>5} {:>7.2} {:>7.2} {:>6.2} {:>8.0} {:>8.0}",
+        name,
+        s.beats,
+        s.tp,
+        s.fp,
+        s.fn_,
+        100.0 * s.se(),
+        100.0 * s.ppv(),
+        100.0 * s.der(),
+        1000.0 * s.latency_quantile(0.5),
+        1000.0 * s.latency_quantile(0.95)
+    )
+}
+
+/// The header of the wave table that [`wave_row`] fills.
+pub fn wave_header() -> String {
+    format!(
+        "{:>5} {:>6} {:>6} {:>5} {:>5} {:>7} {:>7} {:>9} {:>6} {:>8}",
+        "wave", "refs", "TP", "FP", "FN", "Se %", "+P %", "error ms", "SD ms", "lat50 ms"
+    )
+}
+
+/// One line of the wave table: Se, +P, the mean and SD of the peak-time
+/// error, the median decision latency.
+pub fn wave_row(name: &str, s: &Score) -> String {
+    let (mean, sd) = s.error_mean_sd();
+    format!(
+        "{:>5} {:>6} {:>6} {:>5} {:>5} {:>7.2} {:>7.2} {:>9.1} {:>6.1} {:>8.0}",
+        name,
+        s.beats,
+        s.tp,
+        s.fp,
+        s.fn_,
+        100.0 * s.se(),
+        100.0 * s.ppv(),
+        1000.0 * mean,
+        1000.0 * sd,
+        1000.0 * s.latency_quantile(0.5)
+    )
+}
+
 /// The ventricular flutter/fibrillation episodes of an annotation file:
 /// sample intervals from each `[` to the following `]` (to the end if open).
 /// EC57, like `bxb`, does not score beats inside them.
