@@ -91,6 +91,10 @@ pub struct BenchOptions {
     pub annotator: Option<String>,
     /// Parallel records.
     pub jobs: usize,
+    /// Score the detections in `<dir>/<record>.txt` (the format this bench
+    /// writes) instead of running the system: the same scoring for other
+    /// detectors.
+    pub detections: Option<PathBuf>,
 }
 
 impl BenchOptions {
@@ -162,6 +166,8 @@ pub struct ScoreRow {
     pub error_mean_ms: f64,
     /// SD of the peak-time error (ms).
     pub error_sd_ms: f64,
+    /// Median peak-time error (ms).
+    pub error_median_ms: f64,
 }
 
 impl ScoreRow {
@@ -180,6 +186,7 @@ impl ScoreRow {
             latency_p95_ms: 1000.0 * s.latency_quantile(0.95),
             error_mean_ms: 1000.0 * mean,
             error_sd_ms: 1000.0 * sd,
+            error_median_ms: 1000.0 * s.error_quantile(0.5),
         }
     }
 }
@@ -326,6 +333,41 @@ fn detect(
     Ok((fs, n, found))
 }
 
+/// Reads `<dir>/<record>.txt`: `<peak sample> <decision sample>` per line
+/// (QRS only), with the record's rate and length from its header.
+fn read_detections(
+    o: &BenchOptions,
+    dir: &Path,
+    record: &str,
+) -> Result<(f64, usize, [Vec<Detection>; 3]), MasterError> {
+    let hea = o.db.join(format!("{record}.hea"));
+    let text = std::fs::read_to_string(&hea)
+        .map_err(|e| MasterError::system(format!("{}: {e}", hea.display())))?;
+    let header =
+        armc_wfdb::Header::parse(&text, &hea).map_err(|e| MasterError::system(e.to_string()))?;
+    let path = dir.join(format!("{record}.txt"));
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| MasterError::system(format!("{}: {e}", path.display())))?;
+    let mut found: [Vec<Detection>; 3] = Default::default();
+    for (i, line) in text.lines().enumerate() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        let parse = |k: usize| -> Result<u64, MasterError> {
+            f.get(k).and_then(|x| x.parse().ok()).ok_or_else(|| {
+                MasterError::system(format!(
+                    "{}:{}: expected '<peak sample> <decision sample>', got '{line}'",
+                    path.display(),
+                    i + 1
+                ))
+            })
+        };
+        found[0].push(Detection {
+            peak: parse(0)?,
+            decided: parse(1)?,
+        });
+    }
+    Ok((header.fs, header.n_samples.unwrap_or(0), found))
+}
+
 /// Scores one record's detections against its annotations.
 fn score_record(
     o: &BenchOptions,
@@ -429,9 +471,14 @@ pub fn bench(system: &SystemSpec, o: &BenchOptions) -> Result<Report, MasterErro
         .map_err(|e| MasterError::system(format!("{}: {e}", o.out.display())))?;
     let results = parallel::map(records.len(), o.jobs, |i| {
         let r = &records[i];
-        let (fs, n, found) = detect(system, o, r)?;
+        let (fs, n, found) = match &o.detections {
+            Some(dir) => read_detections(o, dir, r)?,
+            None => detect(system, o, r)?,
+        };
         let result = score_record(o, r, fs, n, found)?;
-        write_detections(o, &result)?;
+        if o.detections.is_none() {
+            write_detections(o, &result)?;
+        }
         Ok::<RecordResult, MasterError>(result)
     });
     let mut done = Vec::new();

@@ -106,6 +106,9 @@ enum Command {
         /// Records run in parallel
         #[arg(long, default_value_t = 2)]
         jobs: usize,
+        /// Score DIR/<record>.txt (`<peak sample> <decision sample>` lines) instead of running the system
+        #[arg(long, value_name = "DIR")]
+        detections: Option<PathBuf>,
     },
     /// Print a summary of an FMU's model description
     Info {
@@ -220,6 +223,7 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             channel,
             annotator,
             jobs,
+            detections,
         } => {
             let spec = ssp::load(&system)?;
             let o = ecg_bench::BenchOptions {
@@ -230,6 +234,7 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
                 channel,
                 annotator,
                 jobs,
+                detections,
             };
             let report = ecg_bench::bench(&spec, &o)?;
             print!("{}", ecg_bench::tables(&report, waves));

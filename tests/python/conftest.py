@@ -3,12 +3,16 @@
 import os
 import pathlib
 
+import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = pathlib.Path(os.environ.get("ARMC_FMU_DIR", ROOT / "dist" / "fmus"))
 # The master's test blocks, built on the same layer (tests/fmus).
 TEST_FMU_DIR = ROOT / "dist" / "test-fmus"
+TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+# The shared recordings (never copied into the repository).
+DATA = pathlib.Path(os.environ.get("ARMC_DATA_DIR", ROOT.parent / "shared" / "data"))
 
 
 def all_fmus():
@@ -34,3 +38,14 @@ def fmu_path(model):
 def fmu(request):
     """Each packaged FMU in turn."""
     return request.param
+
+
+def read_212(path, n, channels=2):
+    """The first n frames of a format-212 file: two 12-bit samples in 3 bytes."""
+    b = np.fromfile(path, dtype=np.uint8, count=3 * n * channels // 2).astype(np.int32)
+    s0 = b[0::3] | ((b[1::3] & 0x0F) << 8)
+    s1 = b[2::3] | ((b[1::3] & 0xF0) << 4)
+    s = np.empty(2 * len(s0), dtype=np.int32)
+    s[0::2], s[1::2] = s0, s1
+    s[s >= 2048] -= 4096
+    return s.reshape(-1, channels)

@@ -3,18 +3,13 @@ its statistics recomputed here with numpy and scipy (independently of the Rust
 heart-stats), and the replay of MIT-BIH record 119 against the record decoded
 here from its format-212 bytes."""
 
-import os
-import pathlib
 import subprocess
 
 import numpy as np
 import pytest
 from scipy import signal
 
-from conftest import ROOT
-
-TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-DATA = pathlib.Path(os.environ.get("ARMC_DATA_DIR", ROOT.parent / "shared" / "data"))
+from conftest import DATA, ROOT, TARGET, read_212
 AXES = "XYZ"
 
 
@@ -76,17 +71,6 @@ def test_sixty_seconds_reproduce_section_2_2(tmp_path):
     out = subprocess.run([str(TARGET / "release" / "heart-stats"), str(tmp_path / "results.csv")],
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stdout + out.stderr
-
-
-def read_212(path, n, channels=2):
-    """The first n frames of a format-212 file: two 12-bit samples in 3 bytes."""
-    b = np.fromfile(path, dtype=np.uint8, count=3 * n * channels // 2).astype(np.int32)
-    s0 = b[0::3] | ((b[1::3] & 0x0F) << 8)
-    s1 = b[2::3] | ((b[1::3] & 0xF0) << 4)
-    s = np.empty(2 * len(s0), dtype=np.int32)
-    s[0::2], s[1::2] = s0, s1
-    s[s >= 2048] -= 4096
-    return s.reshape(-1, channels)
 
 
 def test_mitdb_119_replay_gives_the_record_and_its_beats(tmp_path):

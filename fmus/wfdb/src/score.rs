@@ -50,13 +50,12 @@ impl Score {
 
     /// The q-quantile (0…1) of the latencies (s), nearest rank.
     pub fn latency_quantile(&self, q: f64) -> f64 {
-        if self.latencies.is_empty() {
-            return f64::NAN;
-        }
-        let mut v = self.latencies.clone();
-        v.sort_by(f64::total_cmp);
-        let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
-        v[rank - 1]
+        quantile(&self.latencies, q)
+    }
+
+    /// The q-quantile (0…1) of the peak-time errors (s), nearest rank.
+    pub fn error_quantile(&self, q: f64) -> f64 {
+        quantile(&self.errors, q)
     }
 
     /// Adds another record's counts.
@@ -76,6 +75,17 @@ impl Score {
         let var = self.errors.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
         (mean, var.sqrt())
     }
+}
+
+/// The q-quantile (0…1) of `values`, nearest rank (NaN when empty).
+fn quantile(values: &[f64], q: f64) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
+    v[rank - 1]
 }
 
 /// The reference beats of an annotation file: the samples of its beat

@@ -1,0 +1,254 @@
+//! The EcgDetector FMU (dist/fmus, built by build-scripts/build-fmus) through
+//! the master's `ecg-bench` on real recordings (../shared/data, or
+//! $ARMC_DATA_DIR): the FMU gives the plain-Rust detector's decisions sample
+//! for sample, its scores are counted against the databases' reference
+//! annotations, and the scorer itself is checked on edited references.
+
+use std::path::{Path, PathBuf};
+
+use armc_master::ecg_bench::{self, BenchOptions};
+use armc_wfdb::score::Detection;
+use ecg_detector::detector::{DetectorSettings, EcgDetector};
+use ecg_detector::waves::Kind;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .canonicalize()
+        .unwrap()
+}
+
+fn system() -> armc_master::SystemSpec {
+    let fmu = root().join("dist/fmus/EcgDetector.fmu");
+    assert!(
+        fmu.is_file(),
+        "{} is missing: run build-scripts/build-fmus first",
+        fmu.display()
+    );
+    armc_master::load(&root().join("systems/ecg_bench.ssd")).unwrap()
+}
+
+/// The database directory, or None (with a message) when the data is absent.
+fn database(name: &str) -> Option<PathBuf> {
+    let d = armc_wfdb::data_dir(&root()).join(name);
+    if d.is_dir() {
+        Some(d)
+    } else {
+        eprintln!(
+            "SKIPPED: no test data at {} (set ARMC_DATA_DIR)",
+            d.display()
+        );
+        None
+    }
+}
+
+fn out_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("armc-ecg-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn options(db: &Path, records: &[&str], out: &Path) -> BenchOptions {
+    BenchOptions {
+        db: db.to_owned(),
+        records: records.iter().map(|s| s.to_string()).collect(),
+        out: out.to_owned(),
+        waves: false,
+        channel: None,
+        annotator: None,
+        jobs: 2,
+        detections: None,
+    }
+}
+
+/// The plain detector on a record's channel: (kind, peak sample, decision sample).
+fn direct(hea: &Path, channel: &str) -> Vec<(Kind, u64, u64)> {
+    let rec = armc_wfdb::Record::read(hea).unwrap();
+    let fs = rec.header.fs;
+    let mut d = EcgDetector::new(fs, DetectorSettings::default());
+    let mut out = Vec::new();
+    for (i, x) in rec
+        .physical(rec.signal(channel).unwrap())
+        .iter()
+        .enumerate()
+    {
+        for w in d.push(*x) {
+            out.push((w.kind, (w.peak * fs).round() as u64, i as u64));
+        }
+    }
+    out
+}
+
+fn read_pairs(path: &Path) -> Vec<(u64, u64)> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            let (a, b) = l.split_once(' ').unwrap();
+            (a.parse().unwrap(), b.parse().unwrap())
+        })
+        .collect()
+}
+
+/// MIT-BIH 119 (1987 reference beats, 444 of them PVCs): through the master,
+/// the FMU's QRS decisions are the plain detector's, sample for sample; each
+/// comes within the declared 0.4 s; every reference beat is found once (the
+/// score is counted against 119.atr: Se = +P = 100 %); the EC57 row scores
+/// the reference beats from 5 min on.
+#[test]
+fn mitdb_119_through_the_master_equals_the_plain_detector() {
+    let Some(db) = database("mitdb-ds1") else {
+        return;
+    };
+    let out = out_dir("119");
+    let report = ecg_bench::bench(&system(), &options(&db, &["119"], &out)).unwrap();
+    let through_fmu = read_pairs(&out.join("119.txt"));
+    let plain: Vec<(u64, u64)> = direct(&db.join("119.hea"), "0")
+        .into_iter()
+        .filter(|(k, _, _)| *k == Kind::Qrs)
+        .map(|(_, p, d)| (p, d))
+        .collect();
+    assert_eq!(through_fmu, plain);
+    for (p, d) in &through_fmu {
+        assert!(
+            *d >= *p && (d - p) as f64 <= 0.4 * 360.0,
+            "{p} decided at {d}"
+        );
+    }
+    let ann = armc_wfdb::read_annotations(&db.join("119.atr")).unwrap();
+    let beats = armc_wfdb::score::reference_beats(&ann);
+    assert_eq!(beats.len(), 1987);
+    let r = &report.records[0];
+    assert_eq!(
+        (r.whole.beats, r.whole.tp, r.whole.fp, r.whole.fn_),
+        (1987, 1987, 0, 0)
+    );
+    let after_5_min = beats.iter().filter(|b| **b >= 300 * 360).count() as u64;
+    assert_eq!(r.ec57.as_ref().unwrap().beats, after_5_min);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("score.json")).unwrap()).unwrap();
+    assert_eq!(json["total_whole"]["tp"], 1987);
+}
+
+/// LUDB 1-5, lead ii, QRS, T and P: the FMU's decisions through the master
+/// are the plain detector's, and the scores count the lead-ii annotations
+/// (`N`, `t`, `p` peaks in the annotated stretch).
+#[test]
+fn ludb_waves_through_the_master_equal_the_plain_detector() {
+    let Some(db) = database("ludb-1-100") else {
+        return;
+    };
+    let out = out_dir("ludb");
+    let records = ["1", "2", "3", "4", "5"];
+    let mut o = options(&db, &records, &out);
+    o.waves = true;
+    let report = ecg_bench::bench(&system(), &o).unwrap();
+    for r in &records {
+        let text = std::fs::read_to_string(out.join(format!("{r}.waves.txt"))).unwrap();
+        let mut through_fmu: Vec<(String, u64, u64)> = text
+            .lines()
+            .map(|l| {
+                let f: Vec<&str> = l.split(' ').collect();
+                (
+                    f[0].to_owned(),
+                    f[1].parse().unwrap(),
+                    f[2].parse().unwrap(),
+                )
+            })
+            .collect();
+        let name = |k: Kind| match k {
+            Kind::Qrs => "QRS",
+            Kind::T => "T",
+            Kind::P => "P",
+        };
+        let mut plain: Vec<(String, u64, u64)> = direct(&db.join(format!("{r}.hea")), "ii")
+            .into_iter()
+            .map(|(k, p, d)| (name(k).to_owned(), p, d))
+            .collect();
+        through_fmu.sort();
+        plain.sort();
+        assert_eq!(through_fmu, plain, "record {r}");
+    }
+    let mut refs = [0u64; 3];
+    for r in &records {
+        let ann = armc_wfdb::read_annotations(&db.join(format!("{r}.ii"))).unwrap();
+        for (k, sym) in ["N", "t", "p"].iter().enumerate() {
+            refs[k] += armc_wfdb::score::annotated(&ann, sym).len() as u64;
+        }
+    }
+    assert_eq!(report.total_whole.beats, refs[0]);
+    assert_eq!(report.total_waves[0].beats, refs[1]);
+    assert_eq!(report.total_waves[1].beats, refs[2]);
+}
+
+/// The scorer on edited references of 119: every beat moved 10 samples late,
+/// one removed, one spurious detection added 1 s after the last beat gives
+/// TP = 1986, FP = 1, FN = 1, a median peak error of 10 / 360 s, and the
+/// decision column's latency.
+#[test]
+fn the_scorer_counts_an_edited_reference_exactly() {
+    let Some(db) = database("mitdb-ds1") else {
+        return;
+    };
+    let ann = armc_wfdb::read_annotations(&db.join("119.atr")).unwrap();
+    let beats = armc_wfdb::score::reference_beats(&ann);
+    let dir = out_dir("edited");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut dets: Vec<Detection> = beats
+        .iter()
+        .map(|b| Detection {
+            peak: b + 10,
+            decided: b + 36,
+        })
+        .collect();
+    dets.remove(1000);
+    let last = *beats.last().unwrap();
+    dets.push(Detection {
+        peak: last + 360,
+        decided: last + 400,
+    });
+    let text: String = dets
+        .iter()
+        .map(|d| format!("{} {}\n", d.peak, d.decided))
+        .collect();
+    std::fs::write(dir.join("119.txt"), text).unwrap();
+    let mut o = options(&db, &["119"], &dir.join("score"));
+    o.detections = Some(dir.clone());
+    let report = ecg_bench::bench(&system(), &o).unwrap();
+    let t = &report.total_whole;
+    assert_eq!((t.beats, t.tp, t.fp, t.fn_), (1987, 1986, 1, 1));
+    assert!((t.error_median_ms - 10_000.0 / 360.0).abs() < 1e-9);
+    assert!((t.latency_median_ms - 36_000.0 / 360.0).abs() < 1e-9);
+    assert!((t.der_percent - 200.0 / 1987.0).abs() < 1e-9);
+}
+
+/// A record that does not exist: the error names its header file.
+#[test]
+fn a_missing_record_is_named() {
+    let Some(db) = database("mitdb-ds1") else {
+        return;
+    };
+    let err = ecg_bench::bench(&system(), &options(&db, &["999"], &out_dir("missing")))
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("999.hea"), "{err}");
+}
+
+/// Inconsistent period bounds: the FMU refuses them in initialisation and
+/// the master reports the component, the call and the FMU's reason.
+#[test]
+fn inconsistent_period_bounds_are_refused() {
+    let out = out_dir("bounds");
+    let mut o = armc_master::RunOptions::new(&out);
+    o.stop_time = Some(0.1);
+    for (v, x) in [("periodMin", "1.5"), ("periodMax", "1.0")] {
+        o.sets.push(armc_master::Assignment {
+            component: "ecg".into(),
+            variable: v.into(),
+            value: x.into(),
+        });
+    }
+    let outcome = armc_master::run(&system(), &o);
+    let err = outcome.error.expect("refused").to_string();
+    assert!(err.contains("ecg") && err.contains("periodMin"), "{err}");
+}
