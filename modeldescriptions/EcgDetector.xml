@@ -46,16 +46,16 @@
       <Real unit="Hz" start="257" min="250" max="2000"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="qrsThreshold" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="QRS threshold between the running noise-peak (0) and signal-peak (1) levels of the feature W_2^2^2 + W_2^3^2 integrated over 100 ms (Pan-Tompkins 1985 rule)">
-      <Real unit="1" start="0.18" min="0.01" max="0.9"/>
+    <ScalarVariable name="qrsThreshold" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="QRS threshold between the running noise-peak (0) and signal-peak (1) levels of the feature W_2^2^2 + 2 W_2^3^2 integrated over 110 ms (Pan-Tompkins 1985 rule)">
+      <Real unit="1" start="0.13" min="0.01" max="0.9"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="adaptation" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Weight of each new peak in the running signal- and noise-peak levels (adaptive thresholds)">
-      <Real unit="1" start="0.125" min="0.001" max="1"/>
+      <Real unit="1" start="0.3" min="0.001" max="1"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="refractoryPeriod" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="No second QRS within this time of a QRS">
-      <Real unit="s" start="0.2" min="0.1" max="0.35"/>
+      <Real unit="s" start="0.22" min="0.1" max="0.35"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="learningTime" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="The first seconds set the peak levels; nothing is detected in them">

@@ -2,7 +2,10 @@
 //! the master's `ecg-bench` on real recordings (../shared/data, or
 //! $ARMC_DATA_DIR): the FMU gives the plain-Rust detector's decisions sample
 //! for sample, its scores are counted against the databases' reference
-//! annotations, and the scorer itself is checked on edited references.
+//! annotations, and the scorer itself is checked on edited references. And
+//! the plain detector on HeartMotion's synthetic ECG (the FMU run by the
+//! master), whose generator knows the true R, T and P peak times: accuracy,
+//! causality and the declared latencies.
 
 use std::path::{Path, PathBuf};
 
@@ -10,6 +13,181 @@ use armc_master::ecg_bench::{self, BenchOptions};
 use armc_wfdb::score::Detection;
 use ecg_detector::detector::{DetectorSettings, EcgDetector};
 use ecg_detector::waves::Kind;
+
+/// HeartMotion's ECG and its true R, T and P peak samples, `seconds` long at
+/// its 257 Hz, from systems/heart_motion.ssd run by the master.
+struct Synthetic {
+    fs: f64,
+    ecg: Vec<f64>,
+    truth: [Vec<u64>; 3],
+}
+
+fn synthetic(seed: u64, seconds: f64, heart_rate_std: f64) -> Synthetic {
+    let out = out_dir(&format!("synthetic-{seed}-{heart_rate_std}"));
+    let mut o = armc_master::RunOptions::new(&out);
+    o.stop_time = Some(seconds);
+    for (v, x) in [
+        ("seed", seed.to_string()),
+        ("heartRateStd", heart_rate_std.to_string()),
+    ] {
+        o.sets.push(armc_master::Assignment {
+            component: "heart".into(),
+            variable: v.into(),
+            value: x,
+        });
+    }
+    let names = ["ecg", "lastRTime", "lastTTime", "lastPTime"];
+    o.record = Some(names.iter().map(|n| format!("heart.{n}")).collect());
+    let system = armc_master::load(&root().join("systems/heart_motion.ssd")).unwrap();
+    let outcome = armc_master::run(&system, &o);
+    assert!(outcome.error.is_none(), "{:?}", outcome.error);
+    let text = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let fs = 1.0 / system.step.unwrap();
+    let mut truth: [Vec<u64>; 3] = Default::default();
+    for row in &rows {
+        for (k, time) in row[2..5].iter().enumerate() {
+            let s = (time * fs).round() as u64;
+            if *time >= 0.0 && truth[k].last() != Some(&s) {
+                truth[k].push(s);
+            }
+        }
+    }
+    Synthetic {
+        fs,
+        ecg: rows.iter().map(|r| r[1]).collect(),
+        truth,
+    }
+}
+
+/// The plain detector's decisions on `x`: (input sample index, wave).
+fn decisions(x: &[f64], fs: f64) -> Vec<(usize, ecg_detector::waves::Wave)> {
+    let mut d = EcgDetector::new(fs, DetectorSettings::default());
+    let mut out = Vec::new();
+    for (i, v) in x.iter().enumerate() {
+        out.extend(d.push(*v).into_iter().map(|w| (i, w)));
+    }
+    out
+}
+
+/// 60 s of HeartMotion's ECG (RR std 3 bpm): every R, T and P peak found
+/// within 150 ms of the generator's truth (Se and +P at least 99.5 % for QRS,
+/// 98 % for T, 95 % for P), scored from 2 s (learning) to 59 s.
+#[test]
+fn synthetic_ecg_waves_are_found_at_their_true_times() {
+    let s = synthetic(1, 60.0, 3.0);
+    let mut found: [Vec<Detection>; 3] = Default::default();
+    for (i, w) in decisions(&s.ecg, s.fs) {
+        let k = match w.kind {
+            Kind::Qrs => 0,
+            Kind::T => 1,
+            Kind::P => 2,
+        };
+        found[k].push(Detection {
+            peak: (w.peak * s.fs).round() as u64,
+            decided: i as u64,
+        });
+    }
+    let excluded = [(0, (2.0 * s.fs) as u64), ((59.0 * s.fs) as u64, u64::MAX)];
+    for (k, name, floor) in [(0, "QRS", 0.995), (1, "T", 0.98), (2, "P", 0.95)] {
+        found[k].sort_by_key(|d| d.peak);
+        let r = armc_wfdb::score::score(&s.truth[k], &found[k], s.fs, 0.15, 0, &excluded);
+        assert!(
+            r.beats > 100 && r.se() >= floor && r.ppv() >= floor,
+            "{name}: Se {} +P {} ({} beats)",
+            r.se(),
+            r.ppv(),
+            r.beats
+        );
+    }
+}
+
+/// Causality: replacing every sample after index m by noise changes no
+/// decision made at or before m.
+#[test]
+fn no_decision_depends_on_a_later_sample() {
+    let s = synthetic(3, 30.0, 1.5);
+    let all = decisions(&s.ecg, s.fs);
+    assert!(all.len() > 150, "{} decisions", all.len());
+    for m in [1000usize, 2345, 4000, 6001] {
+        let mut y = s.ecg.clone();
+        let mut state = 12345u64;
+        for v in y.iter_mut().skip(m + 1) {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            *v = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        }
+        let changed = decisions(&y, s.fs);
+        let upto =
+            |d: &[(usize, ecg_detector::waves::Wave)]| -> Vec<(usize, ecg_detector::waves::Wave)> {
+                d.iter().filter(|(i, _)| *i <= m).copied().collect()
+            };
+        assert_eq!(upto(&all), upto(&changed), "cut at sample {m}");
+        assert_ne!(all, changed, "the noise changed nothing");
+    }
+}
+
+/// Every decision comes at or after its wave's peak and within the wave
+/// type's declared latency (QRS 0.4 s, T 0.45 s, P 0.7 s), on the synthetic
+/// ECG and on MIT-BIH 119 and 203 (multiform PVCs).
+#[test]
+fn every_decision_is_within_its_declared_latency() {
+    let mut inputs = vec![synthetic(2, 40.0, 3.0)]
+        .into_iter()
+        .map(|s| (s.ecg, s.fs))
+        .collect::<Vec<_>>();
+    if let Some(db) = database("mitdb-ds1") {
+        for r in ["119", "203"] {
+            let rec = armc_wfdb::Record::read(&db.join(format!("{r}.hea"))).unwrap();
+            inputs.push((rec.physical(0), rec.header.fs));
+        }
+    }
+    for (x, fs) in &inputs {
+        for (i, w) in decisions(x, *fs) {
+            assert_eq!(i as f64 / fs, w.decided);
+            let lat = w.decided - w.peak;
+            assert!(
+                lat >= 0.0 && lat <= w.kind.max_latency(),
+                "{:?} at {} s decided {lat} s later",
+                w.kind,
+                w.peak
+            );
+        }
+    }
+}
+
+/// On the regular synthetic rhythm (120 bpm, RR std 1.5 bpm) the cycle
+/// model stays regular after the first 10 s but for under 1 s in all, the
+/// confidence ends above 0.9, and each wave's period is the generator's mean
+/// RR of 0.5 s within 5 %.
+#[test]
+fn the_synthetic_rhythm_is_regular() {
+    let s = synthetic(7, 40.0, 1.5);
+    let mut d = EcgDetector::new(s.fs, DetectorSettings::default());
+    let mut irregular = 0usize;
+    for (i, v) in s.ecg.iter().enumerate() {
+        d.push(*v);
+        if i as f64 / s.fs > 10.0 && d.cycle().irregular() {
+            irregular += 1;
+        }
+    }
+    assert!(
+        (irregular as f64) < s.fs,
+        "irregular for {} s",
+        irregular as f64 / s.fs
+    );
+    assert!(d.cycle().confidence() > 0.9, "{}", d.cycle().confidence());
+    for kind in [Kind::Qrs, Kind::T, Kind::P] {
+        let p = d.status(kind).period.period().expect("a period");
+        assert!((p - 0.5).abs() < 0.025, "{kind:?} period {p}");
+    }
+    assert!((d.heart_period().unwrap() - 0.5).abs() < 0.025);
+}
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

@@ -135,103 +135,105 @@ impl EcgDetector {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use heart_motion::generator::{Config, Generator};
 
-    /// The synthetic ECG of HeartMotion's defaults (120 bpm, 257 Hz).
-    fn synthetic(seed: u64, seconds: f64) -> (Vec<f64>, f64) {
-        let cfg = Config {
-            seed,
-            ..Config::default()
-        };
-        let mut g = Generator::synthetic(&cfg).expect("default config");
-        let fs = g.sample_rate();
-        let n = (seconds * fs) as usize;
-        ((0..n).map(|j| g.sample(j).ecg).collect(), fs)
+    /// A beat train at RR = 0.83 s (72 bpm), 360 Hz: P (0.15 mV, σ 20 ms)
+    /// 160 ms before each R, QRS (1.2 mV, σ 10 ms), T (0.3 mV, σ 40 ms)
+    /// 250 ms after. The synthetic ECG of HeartMotion is tested in
+    /// tests/rust/ecg_detector.rs.
+    fn train(seconds: f64) -> (Vec<f64>, f64, Vec<f64>) {
+        let fs = 360.0;
+        let beats: Vec<f64> = (0..)
+            .map(|k| 1.0 + 0.83 * k as f64)
+            .take_while(|b| *b < seconds + 1.0)
+            .collect();
+        let g = |d: f64, s: f64| (-d * d / (2.0 * s * s)).exp();
+        let x = (0..(seconds * fs) as usize)
+            .map(|i| {
+                let t = i as f64 / fs;
+                beats
+                    .iter()
+                    .map(|b| {
+                        0.15 * g(t - b + 0.16, 0.02)
+                            + 1.2 * g(t - b, 0.01)
+                            + 0.3 * g(t - b - 0.25, 0.04)
+                    })
+                    .sum()
+            })
+            .collect();
+        (x, fs, beats)
     }
 
-    fn decisions(x: &[f64], fs: f64) -> Vec<(usize, Wave)> {
+    /// Every wave of every beat after the learning time is found once, the
+    /// three periods and the heart period are the train's 0.83 s, the cycle
+    /// goes QRS → T → P and stays regular, and the confidence rises to within
+    /// 0.75^k of 1 (k cycles closed, weight 0.25).
+    #[test]
+    fn a_regular_train_gives_its_period_and_a_regular_cycle() {
+        let (x, fs, beats) = train(20.0);
         let mut d = EcgDetector::new(fs, DetectorSettings::default());
-        let mut out = Vec::new();
-        for (i, v) in x.iter().enumerate() {
-            out.extend(d.push(*v).into_iter().map(|w| (i, w)));
-        }
-        out
-    }
-
-    /// Causality: replacing every sample after index m with something else
-    /// (here noise of 1 mV) changes no decision made at or before m.
-    #[test]
-    fn no_decision_depends_on_a_later_sample() {
-        let (x, fs) = synthetic(3, 30.0);
-        let all = decisions(&x, fs);
-        assert!(all.len() > 150, "{} decisions", all.len());
-        for m in [1000usize, 2345, 4000, 6001] {
-            let mut y = x.clone();
-            let mut s = 12345u64;
-            for v in y.iter_mut().skip(m + 1) {
-                s = s
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                *v = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
-            }
-            let changed = decisions(&y, fs);
-            let before = |d: &[(usize, Wave)]| -> Vec<(usize, Wave)> {
-                d.iter().filter(|(i, _)| *i <= m).copied().collect()
-            };
-            assert_eq!(before(&all), before(&changed), "cut at sample {m}");
-            assert!(
-                changed.len() != all.len() || changed != all,
-                "the noise changed nothing"
-            );
-        }
-    }
-
-    /// Every decision comes within its wave type's declared latency of the
-    /// wave's peak, and never before it.
-    #[test]
-    fn every_decision_is_within_its_declared_latency() {
-        for seed in [1, 2] {
-            let (x, fs) = synthetic(seed, 40.0);
-            let all = decisions(&x, fs);
-            for (i, w) in &all {
-                let decided = *i as f64 / fs;
-                assert_eq!(decided, w.decided);
-                let lat = w.decided - w.peak;
-                assert!(
-                    lat >= 0.0 && lat <= w.kind.max_latency(),
-                    "{:?} at {} decided {lat} s later",
-                    w.kind,
-                    w.peak
-                );
+        let mut states = Vec::new();
+        for v in &x {
+            let found = d.push(*v);
+            if !found.is_empty() {
+                let kinds: Vec<Kind> = found.iter().map(|w| w.kind).collect();
+                states.push((kinds, d.cycle_state()));
             }
         }
-    }
-
-    /// On the regular synthetic rhythm (120 bpm, RR std 1.5 bpm) the cycle
-    /// model stays regular once learnt, the confidence ends near 1, and each
-    /// wave's period is the generator's mean RR of 0.5 s within 5 %.
-    #[test]
-    fn a_regular_rhythm_is_regular() {
-        let (x, fs) = synthetic(7, 40.0);
-        let mut d = EcgDetector::new(fs, DetectorSettings::default());
-        let mut irregular_after_10s = 0;
-        for (i, v) in x.iter().enumerate() {
-            d.push(*v);
-            if i as f64 / fs > 10.0 && d.cycle().irregular() {
-                irregular_after_10s += 1;
-            }
-        }
-        assert!(
-            irregular_after_10s as f64 / fs < 1.0,
-            "irregular for {} s",
-            irregular_after_10s as f64 / fs
-        );
-        assert!(d.cycle().confidence() > 0.9, "{}", d.cycle().confidence());
+        let in_record = beats.iter().filter(|b| **b < 20.0 - 0.7).count() as u64;
+        assert_eq!(d.status(Kind::Qrs).count, in_record, "{states:?}");
         for kind in [Kind::Qrs, Kind::T, Kind::P] {
             let p = d.status(kind).period.period().expect("a period");
-            assert!((p - 0.5).abs() < 0.025, "{kind:?} period {p}");
+            assert!((p - 0.83).abs() < 0.005, "{kind:?} period {p}");
         }
-        let hp = d.heart_period().expect("a heart period");
-        assert!((hp - 0.5).abs() < 0.025, "{hp}");
+        assert!((d.heart_period().unwrap() - 0.83).abs() < 0.005);
+        assert_eq!(d.cycle().irregular_events(), 0, "{states:?}");
+        let k = (in_record - 2) as i32;
+        assert!(d.cycle().confidence() >= 1.0 - 0.75f64.powi(k) - 1e-9);
+        // The states follow the waves: T alone, then P decided with its QRS.
+        for (i, (kinds, state)) in states.iter().enumerate() {
+            let (want_kinds, want_state) = match i {
+                0 => (vec![Kind::Qrs], CycleState::Systole),
+                _ if i % 2 == 1 => (vec![Kind::T], CycleState::Diastole),
+                _ => (vec![Kind::P, Kind::Qrs], CycleState::Systole),
+            };
+            assert_eq!((kinds, *state), (&want_kinds, want_state), "decision {i}");
+        }
+    }
+
+    /// Beat 12 removed from the train: the cycle model flags the overdue QRS
+    /// once and the confidence falls; afterwards the periods are 0.83 s again.
+    #[test]
+    fn a_dropped_beat_is_flagged() {
+        let (mut x, fs, beats) = train(20.0);
+        let gone = beats[12];
+        for (i, v) in x.iter_mut().enumerate() {
+            let t = i as f64 / fs;
+            if (t - gone).abs() < 0.45 {
+                *v = 0.0;
+            }
+        }
+        let mut d = EcgDetector::new(fs, DetectorSettings::default());
+        let (mut flagged, mut before, mut lowest) = (false, 0.0, 1.0f64);
+        for (i, v) in x.iter().enumerate() {
+            d.push(*v);
+            let t = i as f64 / fs;
+            flagged |= d.cycle().irregular();
+            if t < gone {
+                before = d.cycle().confidence();
+            } else {
+                lowest = lowest.min(d.cycle().confidence());
+            }
+        }
+        assert!(flagged);
+        assert_eq!(d.cycle().irregular_events(), 1);
+        // Overdue from last R + 1.5 RR, the confidence decays with time
+        // constant RR until the next QRS (at last R + 2 RR): by exp(−0.5) at
+        // least, and then the irregular cycle lowers it by the weight 0.25.
+        assert!(
+            lowest <= before * (-0.5f64).exp() + 1e-9,
+            "{before} -> {lowest}"
+        );
+        let p = d.status(Kind::T).period.period().unwrap();
+        assert!((p - 0.83).abs() < 0.005, "T period {p}");
     }
 }

@@ -5,14 +5,18 @@
 //! The signal is resampled causally (linear interpolation) to the working rate
 //! of 250 Hz, for which the scales were chosen. At that rate the QRS complex
 //! holds its energy at scales 2^2 and 2^3 (about 25 and 12 Hz), P and T waves
-//! at 2^4 and 2^5: the feature `W_2^2² + W_2^3²`, integrated over 100 ms, rises
-//! for each QRS and hardly for P or T. Its peaks are classified against a
-//! threshold between the running signal and noise peak levels; a refractory
-//! period stops double detections, and a peak soon after a QRS with less than
-//! half its slope is taken for a T wave. A peak is decided when the feature has
-//! fallen to half of it: the latency is the integration window plus the
-//! fall, bounded by [`MAX_LATENCY`]. The R peak is the largest deviation of the
-//! signal from its local mean in the 150 ms before the feature's peak.
+//! at 2^4 and 2^5: the feature `W_2^2² + 2 W_2^3²`, integrated over 110 ms,
+//! rises for each QRS and hardly for P or T. Its peaks are classified against
+//! a threshold between the running signal and noise peak levels (halved once
+//! a QRS is 1.7 mean RR overdue: Pan-Tompkins' second threshold, forward
+//! only); a refractory period stops double detections, and a peak soon after
+//! a QRS with less than half its slope is taken for a T wave. A peak is
+//! decided when the feature has fallen to half of it; a falling tail that
+//! never rose is no peak. A small QRS (below [`Settings::doubt`] of the
+//! recent largest) waits for a much larger candidate close behind it, which
+//! displaces it (a tall P wave before its QRS). Every wait ends by
+//! [`MAX_LATENCY`] after the R peak. The R peak is the largest deviation of
+//! the signal from its local mean in the 180 ms before the feature's peak.
 
 use std::collections::VecDeque;
 
@@ -43,19 +47,36 @@ pub struct Settings {
     pub r_search: f64,
     /// The first this many seconds set the levels; nothing is detected in them.
     pub learning: f64,
+    /// A QRS whose feature peak is below this fraction of the signal level
+    /// is doubtful: it waits (within the latency bound) for a larger one.
+    pub doubt: f64,
+    /// A doubtful QRS gives way to a candidate this many times larger within
+    /// [`DISPLACE_WINDOW`] (a tall P wave before its QRS, record 108).
+    pub displace: f64,
 }
+
+/// A QRS is overdue this many mean RR intervals after the last one.
+const OVERDUE: f64 = 1.7;
+
+/// How many recent QRS peaks set the level doubtful ones are judged by.
+const RECENT: usize = 8;
+
+/// How close a larger candidate must come to displace a doubtful QRS (s).
+pub const DISPLACE_WINDOW: f64 = 0.3;
 
 impl Default for Settings {
     fn default() -> Settings {
         Settings {
-            window: 0.1,
-            threshold: 0.18,
-            refractory: 0.2,
-            t_window: 0.36,
+            window: 0.11,
+            threshold: 0.13,
+            refractory: 0.22,
+            t_window: 0.42,
             t_ratio: 0.5,
-            adapt: 0.125,
-            r_search: 0.15,
+            adapt: 0.3,
+            r_search: 0.18,
             learning: 0.7,
+            doubt: 0.7,
+            displace: 1.1,
         }
     }
 }
@@ -84,10 +105,18 @@ pub struct QrsDetector {
     integral: f64,
     /// The running maximum of the feature since the last decision: (n, value, slope).
     candidate: Option<(u64, f64, f64)>,
+    /// Where the running candidate started.
+    candidate_start: u64,
     spk: f64,
     npk: f64,
     learning: (f64, f64),
     last_qrs: Option<(f64, f64)>,
+    /// A doubtful QRS waiting: (feature-peak sample, R time, peak, slope).
+    pending: Option<(u64, f64, f64, f64)>,
+    /// The feature peaks of the last accepted QRS complexes.
+    recent: VecDeque<f64>,
+    /// The running mean RR interval (s).
+    rr_mean: Option<f64>,
 }
 
 impl QrsDetector {
@@ -103,10 +132,14 @@ impl QrsDetector {
             slopes: VecDeque::new(),
             integral: 0.0,
             candidate: None,
+            candidate_start: 0,
             spk: 0.0,
             npk: 0.0,
             learning: (0.0, 0.0),
             last_qrs: None,
+            pending: None,
+            recent: VecDeque::new(),
+            rr_mean: None,
         }
     }
 
@@ -128,7 +161,7 @@ impl QrsDetector {
         self.n += 1;
         let keep = ((self.s.r_search + 0.3) * WORKING_RATE) as usize;
         let win = (self.s.window * WORKING_RATE).round() as usize;
-        let term = w[1] * w[1] + w[2] * w[2];
+        let term = w[1] * w[1] + 2.0 * w[2] * w[2];
         self.x.push_back(v);
         self.slopes.push_back(w[2].abs());
         self.terms.push_back(term);
@@ -159,7 +192,10 @@ impl QrsDetector {
             .fold(0.0f64, |m, s| m.max(*s));
         match self.candidate {
             Some((_, peak, _)) if f > peak => self.candidate = Some((n, f, slope_now)),
-            None => self.candidate = Some((n, f, slope_now)),
+            None => {
+                self.candidate = Some((n, f, slope_now));
+                self.candidate_start = n;
+            }
             _ => {}
         }
         let (pn, peak, slope) = self.candidate.expect("set above");
@@ -167,14 +203,108 @@ impl QrsDetector {
         // the decision `MAX_LATENCY − r_search` after that peak bounds the latency.
         let force =
             (((MAX_LATENCY - self.s.r_search) * WORKING_RATE).floor() - 1.0).max(1.0) as u64;
+        let mut out = None;
+        // A doubtful QRS whose wait is over: accepted, unless a much larger
+        // candidate has come up meanwhile.
+        if let Some((wn, wr, wpeak, wslope)) = self.pending
+            && n - wn >= force
+        {
+            self.pending = None;
+            let displaced = peak > self.s.displace * wpeak
+                && (pn as f64 / WORKING_RATE - wr) < DISPLACE_WINDOW + self.s.r_search;
+            if !displaced {
+                out = Some(self.accept(wr, wpeak, wslope));
+            }
+        }
         if f > 0.5 * peak && n - pn < force {
-            return None;
+            return out;
         }
         // The feature has fallen to half of its peak: decide on that peak.
         self.candidate = None;
-        let thr = self.npk + self.s.threshold * (self.spk - self.npk);
+        if pn == self.candidate_start {
+            // It never rose: the falling tail of the last peak, not a peak.
+            return out;
+        }
+        let r_time = self.r_peak(n, pn);
+        let mut thr = self.npk + self.s.threshold * (self.spk - self.npk);
+        // Overdue: a beat was probably missed, the level may have dropped
+        // (Pan-Tompkins' second threshold, applied forward only).
+        if let (Some((t_last, _)), Some(rr)) = (self.last_qrs, self.rr_mean) {
+            let late = r_time - t_last - OVERDUE * rr;
+            if late > 0.0 {
+                thr *= 0.5;
+            }
+        }
+        // A candidate over the threshold resolves a waiting QRS: it displaces
+        // it if much larger and close, or else lets it go first.
+        if let Some((_, wr, wpeak, wslope)) = self.pending
+            && peak > thr
+        {
+            self.pending = None;
+            if !(peak > self.s.displace * wpeak && r_time - wr < DISPLACE_WINDOW) {
+                out = Some(self.accept(wr, wpeak, wslope));
+            }
+        }
+        let is_qrs = peak > thr
+            && match self.last_qrs {
+                Some((t_last, s_last)) => {
+                    let dt = r_time - t_last;
+                    dt >= self.s.refractory
+                        && !(dt < self.s.t_window && slope < self.s.t_ratio * s_last)
+                }
+                None => true,
+            };
+        if !is_qrs {
+            let r = self.s.adapt;
+            self.npk = (1.0 - r) * self.npk + r * peak;
+        } else if out.is_some() || peak < self.s.doubt * self.recent_max() {
+            self.pending = Some((pn, r_time, peak, slope));
+        } else {
+            out = Some(self.accept(r_time, peak, slope));
+        }
+        out
+    }
+
+    /// The largest feature peak of the recent QRS complexes (the signal
+    /// level before there are any).
+    fn recent_max(&self) -> f64 {
+        self.recent
+            .iter()
+            .fold(0.0f64, |m, p| m.max(*p))
+            .max(if self.recent.is_empty() {
+                self.spk
+            } else {
+                0.0
+            })
+    }
+
+    /// Takes a QRS: the signal level follows its peak.
+    fn accept(&mut self, r_time: f64, peak: f64, slope: f64) -> Qrs {
+        self.recent.push_back(peak);
+        if self.recent.len() > RECENT {
+            self.recent.pop_front();
+        }
         let r = self.s.adapt;
-        // The R peak: the largest deviation from the local mean before the feature peak.
+        self.spk = (1.0 - r) * self.spk + r * peak;
+        if let Some((t_last, _)) = self.last_qrs {
+            let rr = r_time - t_last;
+            self.rr_mean = Some(match self.rr_mean {
+                None => rr,
+                Some(m) if rr < OVERDUE * m => 0.875 * m + 0.125 * rr,
+                Some(m) => m,
+            });
+        }
+        self.last_qrs = Some((r_time, slope));
+        Qrs {
+            peak: r_time,
+            decided: 0.0,
+        }
+    }
+
+    /// The R peak of the feature peak at working sample `pn`, seen at `n`:
+    /// the largest deviation of the signal from its mean in the `r_search`
+    /// before the feature peak (s).
+    fn r_peak(&self, n: u64, pn: u64) -> f64 {
         let back = (n - pn) as usize;
         let span = (self.s.r_search * WORKING_RATE) as usize;
         let len = self.x.len();
@@ -189,28 +319,7 @@ impl QrsDetector {
                 best_i = i;
             }
         }
-        let r_n = n as f64 - (len - 1 - best_i) as f64;
-        let r_time = r_n / WORKING_RATE;
-        let is_qrs = peak > thr
-            && match self.last_qrs {
-                Some((t_last, s_last)) => {
-                    let dt = r_time - t_last;
-                    dt >= self.s.refractory
-                        && !(dt < self.s.t_window && slope < self.s.t_ratio * s_last)
-                }
-                None => true,
-            };
-        if is_qrs {
-            self.spk = (1.0 - r) * self.spk + r * peak;
-            self.last_qrs = Some((r_time, slope));
-            Some(Qrs {
-                peak: r_time,
-                decided: 0.0,
-            })
-        } else {
-            self.npk = (1.0 - r) * self.npk + r * peak;
-            None
-        }
+        (n as f64 - (len - 1 - best_i) as f64) / WORKING_RATE
     }
 }
 

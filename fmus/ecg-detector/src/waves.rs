@@ -217,6 +217,15 @@ impl WaveDetector {
             }
         }
         if let Some(Qrs { peak: r, .. }) = self.qrs.push(x) {
+            // This QRS's size at 2^4, its pair around R: the scale P and T
+            // waves are measured against.
+            if let Some((_, size)) = self.pair_in(r - 0.06, r + 0.06) {
+                self.qrs_size = if self.qrs_size == 0.0 {
+                    size
+                } else {
+                    0.875 * self.qrs_size + 0.125 * size
+                };
+            }
             if let Some(prev_r) = self.last_r {
                 let rr = r - prev_r;
                 self.rr_mean = if self.rr_mean == 0.0 {
@@ -245,14 +254,6 @@ impl WaveDetector {
                         self.pr.pop_front();
                     }
                 }
-            }
-            // This QRS's size at 2^4: its pair around R.
-            if let Some((_, size)) = self.pair_in(r - 0.06, r + 0.06) {
-                self.qrs_size = if self.qrs_size == 0.0 {
-                    size
-                } else {
-                    0.875 * self.qrs_size + 0.125 * size
-                };
             }
             out.push(Wave {
                 kind: Kind::Qrs,

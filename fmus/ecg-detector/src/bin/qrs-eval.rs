@@ -1,7 +1,8 @@
 //! `qrs-eval DIR [RECORD...]`: runs the QRS detector directly (no FMU) on
 //! channel 0 of each record of DIR (default: the 22 DS1 records) and prints
 //! the beat-by-beat score of whole records (150 ms window, ventricular
-//! flutter episodes excluded as bxb does). A development
+//! flutter episodes excluded as bxb does); with QRS_EVAL_OUT=DIR it also
+//! writes DIR/<record>.txt as `armc ecg-bench` does. A development
 //! tool for the detector; the benchmark of issue 5 runs the FMU through the
 //! master.
 
@@ -42,6 +43,15 @@ fn run() -> Result<(), String> {
                     decided: i as u64,
                 });
             }
+        }
+        if let Some(dir) = std::env::var_os("QRS_EVAL_OUT") {
+            // The detections as `armc ecg-bench` writes them, for inspection.
+            let text: String = found
+                .iter()
+                .map(|d| format!("{} {}\n", d.peak, d.decided))
+                .collect();
+            let path = PathBuf::from(dir).join(format!("{r}.txt"));
+            std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
         }
         let marks: Vec<(u64, &str)> = ann.iter().map(|a| (a.sample, a.symbol())).collect();
         let s = score::score(
