@@ -8,13 +8,9 @@ import subprocess
 
 import numpy as np
 import pytest
-from ctypes import byref
-
 from fmpy import extract, read_model_description
-from fmpy.fmi1 import FMICallException, calloc, free
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
 
 from conftest import DATA, ROOT, TARGET, fmu_path, read_212
 
@@ -109,37 +105,24 @@ def test_mitdb_119_through_fmpy(tmp_path):
     assert [b for b in bench if b[1] < n] == found
 
 
-def capturing_callbacks(messages):
-    """fmi2CallbackFunctions whose logger appends (status, category, message)."""
-    def log(component, instance, status, category, message):
-        messages.append((status, category.decode(), message.decode()))
-
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(log)
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(cb))
-    return cb
-
-
-def test_a_sample_rate_out_of_range_is_refused_with_a_reason():
+def test_a_sample_rate_out_of_range_is_refused_with_a_reason(capsys):
     """sampleRate has max 2000 and min 250 in the model description: 100 Hz
     is refused with fmi2Error, and the log names the variable, its value
     reference and the value."""
     path = str(fmu_path("EcgDetector"))
     md = read_model_description(path)
     d = extract(path)
-    messages = []
-    cb = capturing_callbacks(messages)
     s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
                   instanceName="fmpy-bad-rate")
-    s.instantiate(callbacks=cb, loggingOn=True)
+    # fmpy's default logger prints each message (status, category, text).
+    s.instantiate(loggingOn=True)
     s.setupExperiment(startTime=0.0)
     rate = vr(md, "sampleRate")
     with pytest.raises(FMICallException):
         s.setReal([rate], [100.0])
-    errors = [m for status, _, m in messages if status == 3]
-    assert any("sampleRate" in m and "100" in m and f"vr {rate}," in m for m in errors), messages
+    printed = capsys.readouterr().out
+    errors = [line for line in printed.splitlines() if "ERROR" in line]
+    assert any("sampleRate" in m and "100" in m and f"vr {rate}," in m for m in errors), printed
     # Nothing was lost: the instance still takes a valid rate and runs.
     s.setReal([rate], [500.0])
     s.enterInitializationMode()

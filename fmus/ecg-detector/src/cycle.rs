@@ -17,7 +17,9 @@
 //! | [`CycleState::AtrialSystole`] | the next P wave | (E) atrial systole |
 //! | [`CycleState::Irregular`] | an out-of-sequence or missed wave | (F) irregularity |
 
+use crate::state::{Persist, get_opt, put_opt};
 use crate::waves::Kind;
+use armc_fmi2::{StateError, StateReader, StateWriter};
 
 /// Where the cycle is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -198,6 +200,50 @@ impl Cycle {
         self.phase = CycleState::Systole;
         self.cycle_regular = true;
         self.last_r = Some(r);
+    }
+}
+
+impl CycleState {
+    /// The state of a code of [`CycleState`]'s `as u8`.
+    fn from_code(c: u8) -> Option<CycleState> {
+        [
+            CycleState::Learning,
+            CycleState::Systole,
+            CycleState::Diastole,
+            CycleState::AtrialSystole,
+            CycleState::Irregular,
+        ]
+        .into_iter()
+        .find(|s| *s as u8 == c)
+    }
+}
+
+impl Persist for Cycle {
+    fn save(&self, w: &mut StateWriter) {
+        w.put_u8(self.state as u8);
+        w.put_u8(self.phase as u8);
+        w.put_bool(self.cycle_regular);
+        put_opt(w, self.last_r.map(|t| [t]));
+        put_opt(w, self.rr_mean.map(|m| [m]));
+        w.put_f64(self.regularity);
+        w.put_u64(self.irregular_events);
+        w.put_f64(self.now);
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        let state = |c: u8| {
+            CycleState::from_code(c)
+                .ok_or_else(|| StateError(format!("cycle state {c} is not one of 0-4")))
+        };
+        self.state = state(r.u8("cycle state")?)?;
+        self.phase = state(r.u8("cycle phase")?)?;
+        self.cycle_regular = r.bool("cycle regular")?;
+        self.last_r = get_opt::<1>(r, "cycle last R")?.map(|[t]| t);
+        self.rr_mean = get_opt::<1>(r, "cycle mean RR")?.map(|[m]| m);
+        self.regularity = r.f64("regularity")?;
+        self.irregular_events = r.u64("irregular events")?;
+        self.now = r.f64("cycle time")?;
+        Ok(())
     }
 }
 

@@ -5,7 +5,9 @@
 use crate::cycle::{Cycle, CycleSettings, CycleState};
 use crate::period::{WavePeriod, heart_period};
 use crate::qrs::Settings;
+use crate::state::{Persist, get_opt, put_opt};
 use crate::waves::{Kind, Wave, WaveDetector, WaveSettings};
+use armc_fmi2::{StateError, StateReader, StateWriter};
 
 /// Every setting of the detector.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -129,6 +131,35 @@ impl EcgDetector {
     /// The cycle model.
     pub fn cycle(&self) -> &Cycle {
         &self.cycle
+    }
+}
+
+impl Persist for EcgDetector {
+    fn save(&self, w: &mut StateWriter) {
+        self.waves.save(w);
+        self.cycle.save(w);
+        w.put_u64(self.n);
+        for st in &self.status {
+            w.put_u64(st.count);
+            put_opt(w, st.latest.map(|x| [x.peak, x.decided]));
+            st.period.save(w);
+        }
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.waves.load(r)?;
+        self.cycle.load(r)?;
+        self.n = r.u64("input samples")?;
+        for (st, kind) in self.status.iter_mut().zip([Kind::Qrs, Kind::T, Kind::P]) {
+            st.count = r.u64("wave count")?;
+            st.latest = get_opt::<2>(r, "latest wave")?.map(|[peak, decided]| Wave {
+                kind,
+                peak,
+                decided,
+            });
+            st.period.load(r)?;
+        }
+        Ok(())
     }
 }
 

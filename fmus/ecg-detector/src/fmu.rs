@@ -15,6 +15,7 @@ use armc_fmi2::{
 use crate::cycle::CycleSettings;
 use crate::detector::{DetectorSettings, EcgDetector, PeriodBounds};
 use crate::qrs::Settings;
+use crate::state::Persist;
 use crate::waves::{Kind, WaveSettings};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
@@ -138,14 +139,31 @@ impl Model for EcgDetectorFmu {
         Ok(())
     }
 
-    fn save(&self, _w: &mut StateWriter) {
-        // canSerializeFMUstate="false": the layer never serializes this model.
+    fn save(&self, w: &mut StateWriter) {
+        w.put_f64(self.start_time);
+        for p in self.pulses {
+            w.put_bool(p);
+        }
+        w.put_bool(self.detector.is_some());
+        if let Some(d) = &self.detector {
+            d.save(w);
+        }
     }
 
-    fn load(&mut self, _values: &Values, _r: &mut StateReader<'_>) -> Result<(), StateError> {
-        Err(StateError(
-            "EcgDetector does not serialize its state (canSerializeFMUstate=\"false\")".into(),
-        ))
+    fn load(&mut self, v: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.start_time = r.f64("start time")?;
+        for p in self.pulses.iter_mut() {
+            *p = r.bool("pulse")?;
+        }
+        self.detector = if r.bool("detector initialised")? {
+            // Built from the saved parameters, then filled with the saved state.
+            let mut d = EcgDetector::new(v[vr::SAMPLERATE], settings(v).map_err(StateError)?);
+            d.load(r)?;
+            Some(d)
+        } else {
+            None
+        };
+        Ok(())
     }
 }
 

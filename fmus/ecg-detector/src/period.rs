@@ -6,6 +6,9 @@
 //! period bounds are discarded. The heart period is the mean of the three
 //! waves' current periods.
 
+use crate::state::{Persist, count_of, get_opt, put_opt};
+use armc_fmi2::{StateError, StateReader, StateWriter};
+
 /// One wave type's period.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WavePeriod {
@@ -54,6 +57,22 @@ impl Default for WavePeriod {
 pub fn heart_period(periods: &[Option<f64>]) -> Option<f64> {
     let known: Vec<f64> = periods.iter().flatten().copied().collect();
     (!known.is_empty()).then(|| known.iter().sum::<f64>() / known.len() as f64)
+}
+
+impl Persist for WavePeriod {
+    fn save(&self, w: &mut StateWriter) {
+        put_opt(w, self.last.map(|(t, c)| [t, c as f64]));
+        put_opt(w, self.period.map(|p| [p]));
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.last = match get_opt::<2>(r, "last wave")? {
+            Some([t, c]) => Some((t, count_of(c, "last wave's cycle")?)),
+            None => None,
+        };
+        self.period = get_opt::<1>(r, "period")?.map(|[p]| p);
+        Ok(())
+    }
 }
 
 #[cfg(test)]

@@ -21,7 +21,9 @@
 use std::collections::VecDeque;
 
 use crate::resample::Resampler;
+use crate::state::{Persist, count_of, get_deque, get_opt, put_deque, put_opt};
 use crate::wavelet::{Dyadic, LEVELS};
+use armc_fmi2::{StateError, StateReader, StateWriter};
 
 /// The working rate (Hz).
 pub const WORKING_RATE: f64 = 250.0;
@@ -320,6 +322,55 @@ impl QrsDetector {
             }
         }
         (n as f64 - (len - 1 - best_i) as f64) / WORKING_RATE
+    }
+}
+
+/// The most samples any of the detector's queues holds.
+const QUEUE_MAX: usize = 4 * WORKING_RATE as usize;
+
+impl Persist for QrsDetector {
+    fn save(&self, w: &mut StateWriter) {
+        self.resampler.save(w);
+        self.wt.save(w);
+        w.put_u64(self.n);
+        for q in [&self.x, &self.terms, &self.slopes, &self.recent] {
+            put_deque(w, q);
+        }
+        w.put_f64(self.integral);
+        put_opt(w, self.candidate.map(|(n, f, s)| [n as f64, f, s]));
+        w.put_u64(self.candidate_start);
+        for v in [self.spk, self.npk, self.learning.0, self.learning.1] {
+            w.put_f64(v);
+        }
+        put_opt(w, self.last_qrs.map(|(t, s)| [t, s]));
+        put_opt(w, self.pending.map(|(n, t, p, s)| [n as f64, t, p, s]));
+        put_opt(w, self.rr_mean.map(|m| [m]));
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.resampler.load(r)?;
+        self.wt.load(r)?;
+        self.n = r.u64("QRS working count")?;
+        self.x = get_deque(r, QUEUE_MAX, "QRS signal window")?;
+        self.terms = get_deque(r, QUEUE_MAX, "QRS feature window")?;
+        self.slopes = get_deque(r, QUEUE_MAX, "QRS slope window")?;
+        self.recent = get_deque(r, RECENT, "recent QRS peaks")?;
+        self.integral = r.f64("QRS feature")?;
+        self.candidate = match get_opt::<3>(r, "QRS candidate")? {
+            Some([n, f, s]) => Some((count_of(n, "QRS candidate")?, f, s)),
+            None => None,
+        };
+        self.candidate_start = r.u64("QRS candidate start")?;
+        self.spk = r.f64("signal level")?;
+        self.npk = r.f64("noise level")?;
+        self.learning = (r.f64("learning maximum")?, r.f64("learning mean")?);
+        self.last_qrs = get_opt::<2>(r, "last QRS")?.map(|[t, s]| (t, s));
+        self.pending = match get_opt::<4>(r, "waiting QRS")? {
+            Some([n, t, p, s]) => Some((count_of(n, "waiting QRS")?, t, p, s)),
+            None => None,
+        };
+        self.rr_mean = get_opt::<1>(r, "mean RR")?.map(|[m]| m);
+        Ok(())
     }
 }
 

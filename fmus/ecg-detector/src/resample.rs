@@ -3,6 +3,8 @@
 //! the later one arrives.
 
 use crate::qrs::WORKING_RATE;
+use crate::state::Persist;
+use armc_fmi2::{StateError, StateReader, StateWriter};
 
 /// The resampler's state.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,6 +81,21 @@ impl Resampler {
     /// Working samples made so far.
     pub fn working_samples(&self) -> u64 {
         self.next_work
+    }
+}
+
+impl Persist for Resampler {
+    fn save(&self, w: &mut StateWriter) {
+        w.put_u64(self.input_n);
+        w.put_f64(self.prev);
+        w.put_u64(self.next_work);
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.input_n = r.u64("resampler input count")?;
+        self.prev = r.f64("resampler last input")?;
+        self.next_work = r.u64("resampler working count")?;
+        Ok(())
     }
 }
 

@@ -11,6 +11,9 @@
 //! half-length of the filter cascade, so a feature of the wavelet transform at
 //! sample n belongs to the signal at n − delay(k).
 
+use crate::state::Persist;
+use armc_fmi2::{StateError, StateReader, StateWriter};
+
 /// Scales 2^1 … 2^LEVELS.
 pub const LEVELS: usize = 5;
 
@@ -70,6 +73,23 @@ impl Dyadic {
         }
         self.pos = self.pos.wrapping_add(1);
         out
+    }
+}
+
+impl Persist for Dyadic {
+    fn save(&self, w: &mut StateWriter) {
+        w.put_u64(self.pos as u64);
+        for ring in &self.history {
+            w.put_f64s(ring);
+        }
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.pos = r.u64("wavelet position")? as usize;
+        for ring in self.history.iter_mut() {
+            *ring = r.f64s_exact(ring.len(), "wavelet history")?;
+        }
+        Ok(())
     }
 }
 

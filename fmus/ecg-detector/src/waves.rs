@@ -13,7 +13,9 @@ use std::collections::VecDeque;
 
 use crate::qrs::{Qrs, QrsDetector, Settings, WORKING_RATE};
 use crate::resample::Resampler;
+use crate::state::{Persist, get_deque, get_opt, put_deque, put_opt};
 use crate::wavelet::Dyadic;
+use armc_fmi2::{StateError, StateReader, StateWriter};
 
 /// What a detection is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -284,5 +286,35 @@ impl WaveDetector {
             0.8
         };
         self.s.t_window.1.min(self.s.t_rr * rr)
+    }
+}
+impl Persist for WaveDetector {
+    fn save(&self, w: &mut StateWriter) {
+        self.qrs.save(w);
+        self.resampler.save(w);
+        self.wt.save(w);
+        for q in [&self.w4, &self.xs, &self.pr] {
+            put_deque(w, q);
+        }
+        w.put_u64(self.w4_start);
+        put_opt(w, self.last_r.map(|t| [t]));
+        w.put_f64(self.qrs_size);
+        put_opt(w, self.t_pending.map(|(a, b)| [a, b]));
+        w.put_f64(self.rr_mean);
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.qrs.load(r)?;
+        self.resampler.load(r)?;
+        self.wt.load(r)?;
+        self.w4 = get_deque(r, KEEP, "W_2^4 window")?;
+        self.xs = get_deque(r, KEEP, "wave signal window")?;
+        self.pr = get_deque(r, 8, "PR intervals")?;
+        self.w4_start = r.u64("wave window start")?;
+        self.last_r = get_opt::<1>(r, "last R")?.map(|[t]| t);
+        self.qrs_size = r.f64("QRS size at 2^4")?;
+        self.t_pending = get_opt::<2>(r, "T window")?.map(|[a, b]| (a, b));
+        self.rr_mean = r.f64("wave mean RR")?;
+        Ok(())
     }
 }

@@ -1,0 +1,94 @@
+//! The EcgDetector FMU's state through the FMI layer (the Instance API the
+//! exported functions call): a saved state restored in the same instance, and
+//! a serialized state restored in a fresh one, continue bit for bit as the
+//! original run; corrupted bytes are refused with the reason.
+
+use armc_fmi2::Instance;
+use armc_fmi2::logging::{Logger, REQUIRED_CATEGORIES};
+use armc_fmi2::state_machine::Function;
+use ecg_detector::fmu::{EcgDetectorFmu, MODEL_DESCRIPTION, vr};
+
+const FS: f64 = 360.0;
+
+fn instance(name: &str) -> Instance<EcgDetectorFmu> {
+    let logger = Logger::new(
+        None,
+        std::ptr::null_mut(),
+        name,
+        &REQUIRED_CATEGORIES,
+        false,
+    );
+    Instance::new(name, MODEL_DESCRIPTION.guid, None, logger).unwrap()
+}
+
+/// A beat train at 72 bpm: P, QRS and T as Gaussians (mV).
+fn ecg(t: f64) -> f64 {
+    let g = |d: f64, s: f64| (-d * d / (2.0 * s * s)).exp();
+    let phase = (t - 0.5).rem_euclid(0.83);
+    [-0.83, 0.0, 0.83]
+        .iter()
+        .map(|k| {
+            let d = phase + k;
+            0.15 * g(d + 0.16, 0.02) + 1.2 * g(d, 0.01) + 0.3 * g(d - 0.25, 0.04)
+        })
+        .sum()
+}
+
+/// The outputs after each step k0..k1, as bits.
+fn run(i: &mut Instance<EcgDetectorFmu>, k0: usize, k1: usize) -> Vec<Vec<u64>> {
+    let reals: Vec<u32> = [
+        vr::RPEAKTIME,
+        vr::TPEAKTIME,
+        vr::PPEAKTIME,
+        vr::HEARTPERIOD,
+        vr::CONFIDENCE,
+    ]
+    .iter()
+    .map(|r| r.0)
+    .collect();
+    let ints: Vec<u32> = [vr::QRSCOUNT, vr::CYCLESTATE].iter().map(|r| r.0).collect();
+    (k0..k1)
+        .map(|k| {
+            let t = k as f64 / FS;
+            i.set_real(&[vr::ECG.0], &[ecg(t)]).unwrap();
+            i.do_step(t, 1.0 / FS).unwrap();
+            let mut r = vec![0.0; reals.len()];
+            i.get_real(&reals, &mut r).unwrap();
+            let mut n = vec![0; ints.len()];
+            i.get_integer(&ints, &mut n).unwrap();
+            r.iter()
+                .map(|x| x.to_bits())
+                .chain(n.iter().map(|x| *x as u64))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn the_state_round_trips_bitwise() {
+    let mut a = instance("a");
+    a.setup_experiment(0.0, None).unwrap();
+    a.enter_initialization_mode().unwrap();
+    a.set_real(&[vr::SAMPLERATE.0], &[FS]).unwrap();
+    a.exit_initialization_mode().unwrap();
+    run(&mut a, 0, 3000);
+    let s = a.get_fmu_state(None).unwrap();
+    let bytes = a
+        .serialize_fmu_state(Function::SerializeFmuState, s)
+        .unwrap();
+    let first = run(&mut a, 3000, 6000);
+    // Beats were found before and after the save.
+    assert!(first.last().unwrap()[5] > 8);
+    a.set_fmu_state(s).unwrap();
+    assert_eq!(run(&mut a, 3000, 6000), first);
+    let mut b = instance("b");
+    let s2 = b.deserialize_fmu_state(&bytes, None).unwrap();
+    b.set_fmu_state(s2).unwrap();
+    assert_eq!(run(&mut b, 3000, 6000), first);
+    // One flipped byte: the checksum refuses it, naming the problem.
+    let mut bad = bytes.clone();
+    let mid = bad.len() / 2;
+    bad[mid] ^= 0x40;
+    let e = b.deserialize_fmu_state(&bad, None).unwrap_err();
+    assert!(e.message.contains("checksum"), "{}", e.message);
+}
