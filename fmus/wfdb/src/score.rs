@@ -135,18 +135,26 @@ pub fn beat_header() -> String {
     )
 }
 
-/// One line of the beat table: beats, TP, FP, FN, Se, +P, DER, median and
-/// 95th-percentile decision latency.
-pub fn beat_row(name: &str, s: &Score) -> String {
+/// The columns every table starts with: name (width `w`), references, TP,
+/// FP, FN, Se %, +P %.
+fn counts(name: &str, w: usize, s: &Score) -> String {
     format!(
-        "{:>8} {:>6} {:>6} {:>5} {:>5} {:>7.2} {:>7.2} {:>6.2} {:>8.0} {:>8.0}",
-        name,
+        "{name:>w$} {:>6} {:>6} {:>5} {:>5} {:>7.2} {:>7.2}",
         s.beats,
         s.tp,
         s.fp,
         s.fn_,
         100.0 * s.se(),
-        100.0 * s.ppv(),
+        100.0 * s.ppv()
+    )
+}
+
+/// One line of the beat table: beats, TP, FP, FN, Se, +P, DER, median and
+/// 95th-percentile decision latency.
+pub fn beat_row(name: &str, s: &Score) -> String {
+    format!(
+        "{} {:>6.2} {:>8.0} {:>8.0}",
+        counts(name, 8, s),
         100.0 * s.der(),
         1000.0 * s.latency_quantile(0.5),
         1000.0 * s.latency_quantile(0.95)
@@ -166,14 +174,8 @@ pub fn wave_header() -> String {
 pub fn wave_row(name: &str, s: &Score) -> String {
     let (mean, sd) = s.error_mean_sd();
     format!(
-        "{:>5} {:>6} {:>6} {:>5} {:>5} {:>7.2} {:>7.2} {:>9.1} {:>6.1} {:>8.0}",
-        name,
-        s.beats,
-        s.tp,
-        s.fp,
-        s.fn_,
-        100.0 * s.se(),
-        100.0 * s.ppv(),
+        "{} {:>9.1} {:>6.1} {:>8.0}",
+        counts(name, 5, s),
         1000.0 * mean,
         1000.0 * sd,
         1000.0 * s.latency_quantile(0.5)
