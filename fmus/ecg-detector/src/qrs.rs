@@ -49,8 +49,9 @@ pub struct Settings {
     pub r_search: f64,
     /// The first this many seconds set the levels; nothing is detected in them.
     pub learning: f64,
-    /// A QRS whose feature peak is below this fraction of the signal level
-    /// is doubtful: it waits (within the latency bound) for a larger one.
+    /// A QRS whose feature peak is below this fraction of the largest of the
+    /// recent QRS peaks is doubtful: it waits (within the latency bound) for
+    /// a larger one.
     pub doubt: f64,
     /// A doubtful QRS gives way to a candidate this many times larger within
     /// [`DISPLACE_WINDOW`] (a tall P wave before its QRS, record 108).
