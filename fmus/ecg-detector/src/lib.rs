@@ -16,11 +16,11 @@
 //!
 //! Measured through the FMU and the master (`armc ecg-bench`):
 //!
-//! - MIT-BIH DS1 (22 records, 51,021 beats, whole records): Se 99.72 %,
-//!   +P 99.86 %, DER 0.42 %, median decision latency 147 ms. The issue's
+//! - MIT-BIH DS1 (22 records, 51,021 beats, whole records): Se 99.74 %,
+//!   +P 99.86 %, DER 0.40 %, median decision latency 147 ms. The issue's
 //!   target DER of 0.33 % (Bahoura's errors on these records) is not reached:
-//!   records 203 (multiform PVCs), 108 (tall P waves, noise), 116 (two
-//!   amplitude drop-outs) and 208 make most of the errors.
+//!   records 203 (multiform PVCs), 108 (tall P waves, noise), 208 and 116
+//!   (two amplitude drop-outs) make most of the errors.
 //! - LUDB 1-100, lead ii: QRS Se 100 % / +P 99.12 %; T Se 98.02 % / +P
 //!   98.26 %, peak error −0.2 ± 16.9 ms; P Se 95.06 % / +P 85.46 %, peak
 //!   error 3.1 ± 12.3 ms (the P false detections come from atrial

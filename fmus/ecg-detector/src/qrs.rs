@@ -12,7 +12,9 @@
 //! only); a refractory period stops double detections, and a peak soon after
 //! a QRS with less than half its slope is taken for a T wave. A peak is
 //! decided when the feature has fallen to half of it; a falling tail that
-//! never rose is no peak. A small QRS (below [`Settings::doubt`] of the
+//! never rose is no peak. The signal level is capped at twice the largest
+//! feature of the last 2.5 mean RR intervals, so that the threshold follows
+//! a shrinking signal. A small QRS (below [`Settings::doubt`] of the
 //! recent largest) waits for a much larger candidate close behind it, which
 //! displaces it (a tall P wave before its QRS). Every wait ends by
 //! [`MAX_LATENCY`] after the R peak. The R peak is the largest deviation of
@@ -60,6 +62,12 @@ pub struct Settings {
 
 /// A QRS is overdue this many mean RR intervals after the last one.
 const OVERDUE: f64 = 1.7;
+
+/// The signal level is capped at LEVEL_CAP times the largest feature of the
+/// last LEVEL_SPAN mean RR intervals.
+const LEVEL_CAP: f64 = 2.0;
+/// See [`LEVEL_CAP`].
+const LEVEL_SPAN: f64 = 2.5;
 
 /// How many recent QRS peaks set the level doubtful ones are judged by.
 const RECENT: usize = 8;
@@ -120,6 +128,8 @@ pub struct QrsDetector {
     recent: VecDeque<f64>,
     /// The running mean RR interval (s).
     rr_mean: Option<f64>,
+    /// The running maximum of the feature over the last LEVEL_SPAN mean RR.
+    fmax: VecDeque<(u64, f64)>,
 }
 
 impl QrsDetector {
@@ -143,6 +153,7 @@ impl QrsDetector {
             pending: None,
             recent: VecDeque::new(),
             rr_mean: None,
+            fmax: VecDeque::new(),
         }
     }
 
@@ -177,6 +188,16 @@ impl QrsDetector {
             self.slopes.pop_front();
         }
         let f = self.integral.max(0.0);
+        // The largest feature value of the last LEVEL_SPAN mean RR intervals
+        // (a monotonic queue of (sample, value), largest first).
+        let span = (LEVEL_SPAN * self.rr_mean.unwrap_or(1.0).max(0.3) * WORKING_RATE) as u64;
+        while self.fmax.back().is_some_and(|(_, v)| *v <= f) {
+            self.fmax.pop_back();
+        }
+        self.fmax.push_back((n, f));
+        while self.fmax.front().is_some_and(|(m, _)| m + span < n) {
+            self.fmax.pop_front();
+        }
         // Learning: the first seconds set the levels.
         let learn = (self.s.learning * WORKING_RATE).round().max(1.0);
         if (n as f64) < learn {
@@ -229,7 +250,13 @@ impl QrsDetector {
             return out;
         }
         let r_time = self.r_peak(n, pn);
-        let mut thr = self.npk + self.s.threshold * (self.spk - self.npk);
+        // The signal level is at most LEVEL_CAP times the largest feature seen
+        // lately: after the signal shrinks (a loose electrode, record 116)
+        // the threshold follows within a few beats.
+        let spk = self
+            .spk
+            .min(LEVEL_CAP * self.fmax.front().map_or(f64::MAX, |x| x.1));
+        let mut thr = self.npk + self.s.threshold * (spk - self.npk);
         // Overdue: a beat was probably missed, the level may have dropped
         // (Pan-Tompkins' second threshold, applied forward only).
         if let (Some((t_last, _)), Some(rr)) = (self.last_qrs, self.rr_mean) {
@@ -346,6 +373,11 @@ impl Persist for QrsDetector {
         put_opt(w, self.last_qrs.map(|(t, s)| [t, s]));
         put_opt(w, self.pending.map(|(n, t, p, s)| [n as f64, t, p, s]));
         put_opt(w, self.rr_mean.map(|m| [m]));
+        w.put_u64(self.fmax.len() as u64);
+        for (m, v) in &self.fmax {
+            w.put_u64(*m);
+            w.put_f64(*v);
+        }
     }
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
@@ -371,6 +403,15 @@ impl Persist for QrsDetector {
             None => None,
         };
         self.rr_mean = get_opt::<1>(r, "mean RR")?.map(|[m]| m);
+        let k = r.u64("feature maxima")?;
+        if k > 64 * QUEUE_MAX as u64 {
+            return Err(StateError(format!(
+                "feature maxima: {k} entries is not plausible"
+            )));
+        }
+        self.fmax = (0..k)
+            .map(|_| Ok((r.u64("feature maximum")?, r.f64("feature maximum")?)))
+            .collect::<Result<_, StateError>>()?;
         Ok(())
     }
 }
