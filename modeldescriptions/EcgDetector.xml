@@ -47,7 +47,7 @@
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="qrsThreshold" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="QRS threshold between the running noise-peak (0) and signal-peak (1) levels of the feature W_2^2^2 + 2 W_2^3^2 integrated over 110 ms (Pan-Tompkins 1985 rule)">
-      <Real unit="1" start="0.13" min="0.01" max="0.9"/>
+      <Real unit="1" start="0.12" min="0.01" max="0.9"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="adaptation" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Weight of each new peak in the running signal- and noise-peak levels (adaptive thresholds)">

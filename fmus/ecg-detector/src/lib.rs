@@ -16,8 +16,8 @@
 //!
 //! Measured through the FMU and the master (`armc ecg-bench`):
 //!
-//! - MIT-BIH DS1 (22 records, 51,021 beats, whole records): Se 99.74 %,
-//!   +P 99.86 %, DER 0.40 %, median decision latency 147 ms. The issue's
+//! - MIT-BIH DS1 (22 records, 51,021 beats, whole records): Se 99.76 %,
+//!   +P 99.85 %, DER 0.39 %, median decision latency 147 ms. The issue's
 //!   target DER of 0.33 % (Bahoura's errors on these records) is not reached:
 //!   records 203 (multiform PVCs), 108 (tall P waves, noise), 208 and 116
 //!   (two amplitude drop-outs) make most of the errors.

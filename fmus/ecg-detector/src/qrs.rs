@@ -8,9 +8,9 @@
 //! at 2^4 and 2^5: the feature `W_2^2² + 2 W_2^3²`, integrated over 110 ms,
 //! rises for each QRS and hardly for P or T. Its peaks are classified against
 //! a threshold between the running signal and noise peak levels (halved once
-//! a QRS is 1.7 mean RR overdue: Pan-Tompkins' second threshold, forward
+//! a QRS is 1.9 mean RR overdue: Pan-Tompkins' second threshold, forward
 //! only); a refractory period stops double detections, and a peak soon after
-//! a QRS with less than half its slope is taken for a T wave. A peak is
+//! a QRS with less than 0.45 of its slope is taken for a T wave. A peak is
 //! decided when the feature has fallen to half of it; a falling tail that
 //! never rose is no peak. The signal level is capped at twice the largest
 //! feature of the last 2.5 mean RR intervals, so that the threshold follows
@@ -61,7 +61,7 @@ pub struct Settings {
 }
 
 /// A QRS is overdue this many mean RR intervals after the last one.
-const OVERDUE: f64 = 1.7;
+const OVERDUE: f64 = 1.9;
 
 /// The signal level is capped at LEVEL_CAP times the largest feature of the
 /// last LEVEL_SPAN mean RR intervals.
@@ -79,10 +79,10 @@ impl Default for Settings {
     fn default() -> Settings {
         Settings {
             window: 0.11,
-            threshold: 0.13,
+            threshold: 0.12,
             refractory: 0.22,
             t_window: 0.42,
-            t_ratio: 0.5,
+            t_ratio: 0.45,
             adapt: 0.3,
             r_search: 0.18,
             learning: 0.7,
