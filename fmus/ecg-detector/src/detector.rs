@@ -167,30 +167,12 @@ impl Persist for EcgDetector {
 mod tests {
     use super::*;
 
-    /// A beat train at RR = 0.83 s (72 bpm), 360 Hz: P (0.15 mV, σ 20 ms)
-    /// 160 ms before each R, QRS (1.2 mV, σ 10 ms), T (0.3 mV, σ 40 ms)
-    /// 250 ms after. The synthetic ECG of HeartMotion is tested in
+    /// The test train of [`crate::test_signal`] at RR = 0.83 s (72 bpm),
+    /// 360 Hz. The synthetic ECG of HeartMotion is tested in
     /// tests/rust/ecg_detector.rs.
     fn train(seconds: f64) -> (Vec<f64>, f64, Vec<f64>) {
         let fs = 360.0;
-        let beats: Vec<f64> = (0..)
-            .map(|k| 1.0 + 0.83 * k as f64)
-            .take_while(|b| *b < seconds + 1.0)
-            .collect();
-        let g = |d: f64, s: f64| (-d * d / (2.0 * s * s)).exp();
-        let x = (0..(seconds * fs) as usize)
-            .map(|i| {
-                let t = i as f64 / fs;
-                beats
-                    .iter()
-                    .map(|b| {
-                        0.15 * g(t - b + 0.16, 0.02)
-                            + 1.2 * g(t - b, 0.01)
-                            + 0.3 * g(t - b - 0.25, 0.04)
-                    })
-                    .sum()
-            })
-            .collect();
+        let (x, beats) = crate::test_signal::beat_train(fs, seconds, 0.83);
         (x, fs, beats)
     }
 

@@ -33,5 +33,6 @@ pub mod period;
 pub mod qrs;
 pub mod resample;
 pub mod state;
+pub mod test_signal;
 pub mod wavelet;
 pub mod waves;

@@ -7,6 +7,7 @@ use armc_fmi2::Instance;
 use armc_fmi2::logging::{Logger, REQUIRED_CATEGORIES};
 use armc_fmi2::state_machine::Function;
 use ecg_detector::fmu::{EcgDetectorFmu, MODEL_DESCRIPTION, vr};
+use ecg_detector::test_signal::beat_train;
 
 const FS: f64 = 360.0;
 
@@ -21,21 +22,8 @@ fn instance(name: &str) -> Instance<EcgDetectorFmu> {
     Instance::new(name, MODEL_DESCRIPTION.guid, None, logger).unwrap()
 }
 
-/// A beat train at 72 bpm: P, QRS and T as Gaussians (mV).
-fn ecg(t: f64) -> f64 {
-    let g = |d: f64, s: f64| (-d * d / (2.0 * s * s)).exp();
-    let phase = (t - 0.5).rem_euclid(0.83);
-    [-0.83, 0.0, 0.83]
-        .iter()
-        .map(|k| {
-            let d = phase + k;
-            0.15 * g(d + 0.16, 0.02) + 1.2 * g(d, 0.01) + 0.3 * g(d - 0.25, 0.04)
-        })
-        .sum()
-}
-
 /// The outputs after each step k0..k1, as bits.
-fn run(i: &mut Instance<EcgDetectorFmu>, k0: usize, k1: usize) -> Vec<Vec<u64>> {
+fn run(i: &mut Instance<EcgDetectorFmu>, x: &[f64], k0: usize, k1: usize) -> Vec<Vec<u64>> {
     let reals: Vec<u32> = [
         vr::RPEAKTIME,
         vr::TPEAKTIME,
@@ -50,7 +38,7 @@ fn run(i: &mut Instance<EcgDetectorFmu>, k0: usize, k1: usize) -> Vec<Vec<u64>> 
     (k0..k1)
         .map(|k| {
             let t = k as f64 / FS;
-            i.set_real(&[vr::ECG.0], &[ecg(t)]).unwrap();
+            i.set_real(&[vr::ECG.0], &[x[k]]).unwrap();
             i.do_step(t, 1.0 / FS).unwrap();
             let mut r = vec![0.0; reals.len()];
             i.get_real(&reals, &mut r).unwrap();
@@ -66,25 +54,26 @@ fn run(i: &mut Instance<EcgDetectorFmu>, k0: usize, k1: usize) -> Vec<Vec<u64>> 
 
 #[test]
 fn the_state_round_trips_bitwise() {
+    let (x, _) = beat_train(FS, 20.0, 0.83);
     let mut a = instance("a");
     a.setup_experiment(0.0, None).unwrap();
     a.enter_initialization_mode().unwrap();
     a.set_real(&[vr::SAMPLERATE.0], &[FS]).unwrap();
     a.exit_initialization_mode().unwrap();
-    run(&mut a, 0, 3000);
+    run(&mut a, &x, 0, 3000);
     let s = a.get_fmu_state(None).unwrap();
     let bytes = a
         .serialize_fmu_state(Function::SerializeFmuState, s)
         .unwrap();
-    let first = run(&mut a, 3000, 6000);
+    let first = run(&mut a, &x, 3000, 6000);
     // Beats were found before and after the save.
     assert!(first.last().unwrap()[5] > 8);
     a.set_fmu_state(s).unwrap();
-    assert_eq!(run(&mut a, 3000, 6000), first);
+    assert_eq!(run(&mut a, &x, 3000, 6000), first);
     let mut b = instance("b");
     let s2 = b.deserialize_fmu_state(&bytes, None).unwrap();
     b.set_fmu_state(s2).unwrap();
-    assert_eq!(run(&mut b, 3000, 6000), first);
+    assert_eq!(run(&mut b, &x, 3000, 6000), first);
     // One flipped byte: the checksum refuses it, naming the problem.
     let mut bad = bytes.clone();
     let mid = bad.len() / 2;
