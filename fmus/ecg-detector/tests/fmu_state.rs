@@ -81,3 +81,16 @@ fn the_state_round_trips_bitwise() {
     let e = b.deserialize_fmu_state(&bad, None).unwrap_err();
     assert!(e.message.contains("checksum"), "{}", e.message);
 }
+
+/// A step far longer than any sensible communication step is refused with
+/// the reason, and the instance goes on.
+#[test]
+fn an_enormous_step_is_refused() {
+    let mut a = instance("big");
+    a.setup_experiment(0.0, None).unwrap();
+    a.enter_initialization_mode().unwrap();
+    a.exit_initialization_mode().unwrap();
+    let e = a.do_step(0.0, 1e9).unwrap_err();
+    assert!(e.message.contains("input samples"), "{}", e.message);
+    a.do_step(0.0, 1.0 / 257.0).unwrap();
+}
