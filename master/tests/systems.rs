@@ -256,15 +256,9 @@ fn a_csv_column_drives_an_input() {
 /// the gain's output is the record's physical signal, (adu − 1024) / 200 mV.
 #[test]
 fn a_wfdb_channel_drives_an_input() {
-    let data = armc_wfdb::data_dir(&root());
-    let hea = data.join("mitdb-ds1/119.hea");
-    if !hea.is_file() {
-        eprintln!(
-            "SKIPPED: no test data at {} (set ARMC_DATA_DIR)",
-            data.display()
-        );
+    let Some(hea) = armc_wfdb::test_data(&root(), "mitdb-ds1/119.hea") else {
         return;
-    }
+    };
     let (h, rows) = run_ok("single.ssd", |o| {
         o.inputs
             .push(Assignment::parse(&format!("gain.u={}#MLII", hea.display())).unwrap());

@@ -208,16 +208,7 @@ fn system() -> armc_master::SystemSpec {
 
 /// The database directory, or None (with a message) when the data is absent.
 fn database(name: &str) -> Option<PathBuf> {
-    let d = armc_wfdb::data_dir(&root()).join(name);
-    if d.is_dir() {
-        Some(d)
-    } else {
-        eprintln!(
-            "SKIPPED: no test data at {} (set ARMC_DATA_DIR)",
-            d.display()
-        );
-        None
-    }
+    armc_wfdb::test_data(&root(), name)
 }
 
 fn out_dir(name: &str) -> PathBuf {

@@ -198,15 +198,10 @@ fn csv_replay_round_trip() {
 /// and the beats are the annotated ones, PVCs flagged.
 #[test]
 fn mitdb_119_replay() {
-    let data = armc_wfdb::data_dir(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../.."));
-    let hea = data.join("mitdb-ds1/119.hea");
-    if !hea.is_file() {
-        eprintln!(
-            "SKIPPED: no test data at {} (set ARMC_DATA_DIR)",
-            data.display()
-        );
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let Some(hea) = armc_wfdb::test_data(&root, "mitdb-ds1/119.hea") else {
         return;
-    }
+    };
     let c = Config::default();
     let mut g = heart_motion::replay::wfdb(&c, &hea, "MLII").unwrap();
     let record = armc_wfdb::Record::read(&hea).unwrap();

@@ -53,3 +53,18 @@ pub fn data_dir(workspace_root: &Path) -> PathBuf {
         .map(PathBuf::from)
         .unwrap_or_else(|| workspace_root.join("..").join("shared").join("data"))
 }
+
+/// For tests: `relative` (a file or directory) under [`data_dir`] if it is
+/// there; otherwise None, after printing that the test is skipped and why.
+pub fn test_data(workspace_root: &Path, relative: &str) -> Option<PathBuf> {
+    let path = data_dir(workspace_root).join(relative);
+    if path.exists() {
+        Some(path)
+    } else {
+        eprintln!(
+            "SKIPPED: no test data at {} (set ARMC_DATA_DIR)",
+            path.display()
+        );
+        None
+    }
+}

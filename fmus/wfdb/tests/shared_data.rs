@@ -6,16 +6,8 @@ use std::path::PathBuf;
 use armc_wfdb::{Record, is_beat, read_annotations};
 
 fn data() -> Option<PathBuf> {
-    let dir = armc_wfdb::data_dir(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../.."));
-    if dir.join("mitdb-ds1").is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED: no test data at {} (set ARMC_DATA_DIR)",
-            dir.display()
-        );
-        None
-    }
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    armc_wfdb::test_data(&root, "mitdb-ds1").map(|_| armc_wfdb::data_dir(&root))
 }
 
 /// MIT-BIH 119: 650,000 samples per channel at 360 Hz; the header's initial
