@@ -67,11 +67,11 @@
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="pThreshold" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="A P wave counts if its W_2^4 modulus-maxima pair is at least this fraction of the QRS pair at 2^4">
-      <Real unit="1" start="0.04" min="0" max="1"/>
+      <Real unit="1" start="0.015" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="prTolerance" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Once three P waves are known, a P counts only if its PR interval is within this of their median">
-      <Real unit="s" start="0.06" min="0.005" max="0.3"/>
+    <ScalarVariable name="prTolerance" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="After the first beat a P counts only if its PR interval (P peak to R peak) is within this of the median of the last three beats">
+      <Real unit="s" start="0.05" min="0.005" max="0.3"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="rrTolerance" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Cycle model: an RR interval is regular within this fraction of the running mean RR">

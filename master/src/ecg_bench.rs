@@ -386,17 +386,16 @@ fn score_record(
     let mut scores = Vec::new();
     let (whole, ec57, waves);
     if o.waves {
-        // A delineation: only the annotated stretch counts, for every wave.
-        let excluded = score::outside_annotations(&ann, fs, WINDOW_S);
+        // A delineation: outside the annotated stretch only matches count, for every wave.
+        let span = score::annotated_span(&ann);
         let mut rows = Vec::new();
         for (k, w) in WAVES.iter().enumerate() {
-            let s = score::score(
+            let s = score::score_in_span(
                 &score::annotated(&ann, w.symbol),
                 &sorted(&detections[k]),
                 fs,
                 WINDOW_S,
-                0,
-                &excluded,
+                span,
             );
             rows.push(ScoreRow::new(w.name, &s));
             scores.push(s);

@@ -11,8 +11,14 @@ pub fn beat_train(fs: f64, seconds: f64, rr: f64) -> (Vec<f64>, Vec<f64>) {
         .map(|k| 1.0 + rr * k as f64)
         .take_while(|b| *b < seconds + 1.0)
         .collect();
+    (beats_at(fs, seconds, &beats), beats)
+}
+
+/// `seconds` of the same beats at `fs` Hz, with R peaks at the times
+/// `beats` (s) instead of a fixed interval.
+pub fn beats_at(fs: f64, seconds: f64, beats: &[f64]) -> Vec<f64> {
     let g = |d: f64, s: f64| (-d * d / (2.0 * s * s)).exp();
-    let x = (0..(seconds * fs) as usize)
+    (0..(seconds * fs) as usize)
         .map(|i| {
             let t = i as f64 / fs;
             beats
@@ -25,6 +31,5 @@ pub fn beat_train(fs: f64, seconds: f64, rr: f64) -> (Vec<f64>, Vec<f64>) {
                 })
                 .sum()
         })
-        .collect();
-    (x, beats)
+        .collect()
 }

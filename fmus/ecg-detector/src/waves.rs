@@ -5,9 +5,16 @@
 //! After each QRS at R_k the T wave is searched in
 //! [R_k + 100 ms, R_k + min(450 ms, 0.6 RR)], and decided as soon as that
 //! window has passed through the transform; the P wave of beat k + 1 is
-//! searched in [R_{k+1} − 300 ms, R_{k+1} − 70 ms], and decided when that QRS
+//! searched in [R_{k+1} − 300 ms, R_{k+1} − 50 ms], and decided when that QRS
 //! is. A wave counts if its pair is at least a fraction of the QRS's size at
 //! the same scale.
+//!
+//! A P wave leads its QRS by a steady PR interval, so after the first beat a
+//! P pair counts only within [`WaveSettings::pr_tolerance`] of the median PR
+//! of the last [`PR_HISTORY`] beats (the largest pair of each); the first
+//! counts only with a PR in the normal range [`PR_RANGE`]. With an irregularly
+//! irregular ventricular rhythm ([`irregular_rr`]: atrial fibrillation, where
+//! the atria have no P wave) no P is reported.
 
 use std::collections::VecDeque;
 
@@ -68,8 +75,9 @@ pub struct WaveSettings {
     pub t_threshold: f64,
     /// A P pair counts if at least this fraction of the QRS pair at 2^4.
     pub p_threshold: f64,
-    /// Once a few P waves are known, a P counts only if its PR interval is
-    /// within this of their median (s): a real P leads its QRS steadily.
+    /// After the first beat a P counts only if its PR interval (P peak to R
+    /// peak) is within this of the median of the recent beats' (s): a real P
+    /// leads its QRS steadily.
     pub pr_tolerance: f64,
 }
 
@@ -80,8 +88,8 @@ impl Default for WaveSettings {
             t_rr: 0.6,
             p_window: (0.3, 0.05),
             t_threshold: 0.01,
-            p_threshold: 0.04,
-            pr_tolerance: 0.06,
+            p_threshold: 0.015,
+            pr_tolerance: 0.05,
         }
     }
 }
@@ -103,11 +111,42 @@ pub struct WaveDetector {
     qrs_size: f64,
     t_pending: Option<(f64, f64)>,
     rr_mean: f64,
-    /// PR intervals of the recent P waves (s).
+    /// The recent beats' PR intervals (s), [`PR_HISTORY`] at most.
     pr: VecDeque<f64>,
+    /// The recent RR intervals (s), [`RR_HISTORY`] at most.
+    rr: VecDeque<f64>,
 }
 
 const KEEP: usize = 3 * WORKING_RATE as usize;
+
+/// The PR intervals (P peak to R peak, s) of the recent beats whose median a
+/// P wave must agree with: the largest pair in the P window of each.
+pub const PR_HISTORY: usize = 3;
+
+/// The PR interval (P peak to R peak, s) a P wave must have while there is
+/// no history: P onset to QRS onset is normally 120–200 ms, and the P peak
+/// and the R peak each lie some 20–50 ms after their onsets.
+pub const PR_RANGE: (f64, f64) = (0.11, 0.21);
+
+/// RR intervals kept for [`irregular_rr`]: eight successive changes.
+const RR_HISTORY: usize = 9;
+
+/// Whether the ventricular rhythm is irregularly irregular, as in atrial
+/// fibrillation: at least three of the last eight successive RR changes
+/// exceed 20 % of the pair's mean. A sinus arrhythmia changes by a few per
+/// cent per beat; a premature beat makes two changes (short, then back), or
+/// three with a compensatory pause, and then its P waves are not reported
+/// for as many beats as it takes to leave the history (on LUDB 1-100 this
+/// costs a few P waves and removes some 30 false ones in atrial
+/// fibrillation).
+pub fn irregular_rr(rr: &VecDeque<f64>) -> bool {
+    let changes = rr
+        .iter()
+        .zip(rr.iter().skip(1))
+        .filter(|(a, b)| (*b - *a).abs() > 0.2 * 0.5 * (*a + *b))
+        .count();
+    changes >= 3
+}
 
 impl WaveDetector {
     /// A detector for an input sampled at `fs` Hz.
@@ -125,6 +164,7 @@ impl WaveDetector {
             t_pending: None,
             rr_mean: 0.0,
             pr: VecDeque::new(),
+            rr: VecDeque::new(),
         }
     }
 
@@ -157,8 +197,14 @@ impl WaveDetector {
     }
 
     /// The largest opposite-sign pair of W_2^4 extrema in the signal-time
-    /// window [a, b] (s): (zero-crossing time, pair size).
+    /// window [a, b] (s): (peak time, pair size).
     fn pair_in(&self, a: f64, b: f64) -> Option<(f64, f64)> {
+        largest(self.pairs_in(a, b)?)
+    }
+
+    /// Every opposite-sign pair of W_2^4 extrema in the signal-time window
+    /// [a, b] (s): (peak time, pair size); None if the window is not kept.
+    fn pairs_in(&self, a: f64, b: f64) -> Option<Vec<(f64, f64)>> {
         let (ma, mb) = ((a * WORKING_RATE).ceil(), (b * WORKING_RATE).floor());
         let mut ext: Vec<(f64, f64)> = Vec::new();
         let mut m = ma + 1.0;
@@ -169,22 +215,20 @@ impl WaveDetector {
             }
             m += 1.0;
         }
-        let mut best: Option<(f64, f64)> = None;
+        let mut pairs = Vec::new();
         for (i, (m1, v1)) in ext.iter().enumerate() {
             for (m2, v2) in ext.iter().skip(i + 1) {
                 if v1.signum() == v2.signum() {
                     continue;
                 }
                 let size = v1.abs().min(v2.abs());
-                if best.is_none_or(|(_, s)| size > s) {
-                    // The peak between them; the zero crossing where the signal is short.
-                    let zc = m1 + (m2 - m1) * v1.abs() / (v1.abs() + v2.abs());
-                    let peak = self.peak_between(*m1, *m2).unwrap_or(zc / WORKING_RATE);
-                    best = Some((peak, size));
-                }
+                // The peak between them; the zero crossing where the signal is short.
+                let zc = m1 + (m2 - m1) * v1.abs() / (v1.abs() + v2.abs());
+                let peak = self.peak_between(*m1, *m2).unwrap_or(zc / WORKING_RATE);
+                pairs.push((peak, size));
             }
         }
-        best
+        Some(pairs)
     }
 
     /// Pushes one input sample; returns what was decided at it.
@@ -235,26 +279,23 @@ impl WaveDetector {
                 } else {
                     0.875 * self.rr_mean + 0.125 * rr
                 };
+                push_bounded(&mut self.rr, rr, RR_HISTORY);
                 // P of this beat, not overlapping the previous T window.
                 let t_end = prev_r + self.t_end();
                 let a = (r - self.s.p_window.0).max(t_end);
                 let b = r - self.s.p_window.1;
                 if b > a
-                    && let Some((peak, size)) = self.pair_in(a, b)
-                    && size >= self.s.p_threshold * self.qrs_size
+                    && let Some(pairs) = self.pairs_in(a, b)
+                    && let Some((largest_peak, _)) = largest(pairs.clone())
                 {
-                    let pr = r - peak;
-                    if self.steady_pr(pr) {
+                    if let Some(peak) = self.p_wave(r, &pairs) {
                         out.push(Wave {
                             kind: Kind::P,
                             peak,
                             decided: t_in,
                         });
                     }
-                    self.pr.push_back(pr);
-                    if self.pr.len() > 8 {
-                        self.pr.pop_front();
-                    }
+                    push_bounded(&mut self.pr, r - largest_peak, PR_HISTORY);
                 }
             }
             out.push(Wave {
@@ -268,15 +309,25 @@ impl WaveDetector {
         out
     }
 
-    /// Whether `pr` agrees with the median of the recent PR intervals (true
-    /// while fewer than three are known).
-    fn steady_pr(&self, pr: f64) -> bool {
-        if self.pr.len() < 3 {
-            return true;
+    /// The P wave of the QRS at `r` among the `pairs` of its window, if any:
+    /// the largest pair at least `p_threshold` of the QRS's size whose PR
+    /// interval agrees with the recent beats' median, or with [`PR_RANGE`]
+    /// at the first beat; none in an irregular rhythm.
+    fn p_wave(&self, r: f64, pairs: &[(f64, f64)]) -> Option<f64> {
+        if irregular_rr(&self.rr) {
+            return None;
         }
-        let mut v: Vec<f64> = self.pr.iter().copied().collect();
-        v.sort_by(f64::total_cmp);
-        (pr - v[v.len() / 2]).abs() <= self.s.pr_tolerance
+        let expected = |pr: f64| match median(&self.pr) {
+            Some(m) => (pr - m).abs() <= self.s.pr_tolerance,
+            None => (PR_RANGE.0..=PR_RANGE.1).contains(&pr),
+        };
+        let min_size = self.s.p_threshold * self.qrs_size;
+        let fitting = pairs
+            .iter()
+            .filter(|(peak, size)| *size >= min_size && expected(r - peak))
+            .copied()
+            .collect();
+        largest(fitting).map(|(peak, _)| peak)
     }
 
     fn t_end(&self) -> f64 {
@@ -288,12 +339,35 @@ impl WaveDetector {
         self.s.t_window.1.min(self.s.t_rr * rr)
     }
 }
+/// The pair of largest size (the first of equals).
+fn largest(pairs: Vec<(f64, f64)>) -> Option<(f64, f64)> {
+    pairs.into_iter().fold(None, |best, p| match best {
+        Some((_, s)) if p.1 <= s => best,
+        _ => Some(p),
+    })
+}
+
+/// The median of `v` (the upper one of an even count), None when empty.
+fn median(v: &VecDeque<f64>) -> Option<f64> {
+    let mut s: Vec<f64> = v.iter().copied().collect();
+    s.sort_by(f64::total_cmp);
+    s.get(s.len() / 2).copied()
+}
+
+/// Appends `x`, dropping the oldest beyond `n`.
+fn push_bounded(q: &mut VecDeque<f64>, x: f64, n: usize) {
+    q.push_back(x);
+    if q.len() > n {
+        q.pop_front();
+    }
+}
+
 impl Persist for WaveDetector {
     fn save(&self, w: &mut StateWriter) {
         self.qrs.save(w);
         self.resampler.save(w);
         self.wt.save(w);
-        for q in [&self.w4, &self.xs, &self.pr] {
+        for q in [&self.w4, &self.xs, &self.pr, &self.rr] {
             put_deque(w, q);
         }
         w.put_u64(self.w4_start);
@@ -309,12 +383,106 @@ impl Persist for WaveDetector {
         self.wt.load(r)?;
         self.w4 = get_deque(r, KEEP, "W_2^4 window")?;
         self.xs = get_deque(r, KEEP, "wave signal window")?;
-        self.pr = get_deque(r, 8, "PR intervals")?;
+        self.pr = get_deque(r, PR_HISTORY, "PR intervals")?;
+        self.rr = get_deque(r, RR_HISTORY, "wave RR intervals")?;
         self.w4_start = r.u64("wave window start")?;
         self.last_r = get_opt::<1>(r, "last R")?.map(|[t]| t);
         self.qrs_size = r.f64("QRS size at 2^4")?;
         self.t_pending = get_opt::<2>(r, "T window")?.map(|[a, b]| (a, b));
         self.rr_mean = r.f64("wave mean RR")?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_signal::{beat_train, beats_at};
+
+    fn waves(fs: f64, x: &[f64]) -> Vec<Wave> {
+        let mut d = WaveDetector::new(fs, Settings::default(), WaveSettings::default());
+        x.iter().flat_map(|v| d.push(*v)).collect()
+    }
+
+    #[test]
+    fn every_p_of_a_regular_train_is_found_where_it_is() {
+        // beat_train: a P wave 160 ms before each R (inside PR_RANGE).
+        let fs = 500.0;
+        let (x, beats) = beat_train(fs, 20.0, 0.83);
+        let found = waves(fs, &x);
+        let of = |k: Kind| -> Vec<f64> {
+            found
+                .iter()
+                .filter(|w| w.kind == k)
+                .map(|w| w.peak)
+                .collect()
+        };
+        let (qrs, p) = (of(Kind::Qrs), of(Kind::P));
+        // Every QRS after the detector's first has its P, 160 ms before the true R.
+        assert!(qrs.len() >= beats.len() - 4, "{} QRS", qrs.len());
+        assert_eq!(p.len(), qrs.len() - 1, "{p:?}");
+        for (f, r) in p.iter().zip(&qrs[1..]) {
+            let b = beats
+                .iter()
+                .copied()
+                .min_by(|a, b| (a - r).abs().total_cmp(&(b - r).abs()))
+                .unwrap();
+            assert!(
+                (f - (b - 0.16)).abs() <= 0.008,
+                "P at {f}, true {}",
+                b - 0.16
+            );
+        }
+    }
+
+    #[test]
+    fn the_rr_changes_that_make_a_rhythm_irregular() {
+        let q = |v: &[f64]| v.iter().copied().collect::<VecDeque<f64>>();
+        assert!(!irregular_rr(&q(&[1.0; 9])));
+        // A sinus arrhythmia: 5 % per beat.
+        assert!(!irregular_rr(&q(&[
+            1.0, 1.05, 1.1, 1.05, 1.0, 0.95, 0.9, 0.95, 1.0
+        ])));
+        // A premature beat without a pause: 1 → 0.7 (35 %) → 1 (35 %), two changes.
+        assert!(!irregular_rr(&q(&[
+            1.0, 1.0, 1.0, 1.0, 0.7, 1.0, 1.0, 1.0, 1.0
+        ])));
+        // With a compensatory pause 1.3: three changes.
+        assert!(irregular_rr(&q(&[
+            1.0, 1.0, 1.0, 1.0, 0.7, 1.3, 1.0, 1.0, 1.0
+        ])));
+        // Atrial fibrillation.
+        assert!(irregular_rr(&q(&[
+            0.8, 1.1, 0.7, 0.75, 1.2, 0.9, 0.6, 0.62, 1.0
+        ])));
+    }
+
+    #[test]
+    fn no_p_wave_is_reported_in_an_irregularly_irregular_rhythm() {
+        // The same beats (each with its P) at fibrillation-like intervals.
+        let fs = 500.0;
+        let rr = [0.8, 1.1, 0.7, 1.05, 0.75, 1.2, 0.9, 0.6, 1.0, 0.7, 1.1, 0.8];
+        let beats: Vec<f64> = rr
+            .iter()
+            .scan(1.0, |t, r| {
+                let b = *t;
+                *t += r;
+                Some(b)
+            })
+            .collect();
+        let x = beats_at(fs, beats.last().unwrap() + 1.0, &beats);
+        let found = waves(fs, &x);
+        let qrs = found.iter().filter(|w| w.kind == Kind::Qrs).count();
+        assert!(qrs >= beats.len() - 1, "{qrs} QRS of {}", beats.len());
+        // Once four RR changes are known (the fifth beat on), at least three
+        // exceed 20 %: no P after that.
+        let late_p: Vec<f64> = found
+            .iter()
+            .filter(|w| w.kind == Kind::P && w.peak > beats[4])
+            .map(|w| w.peak)
+            .collect();
+        assert!(late_p.is_empty(), "{late_p:?}");
+        // Before it, P waves are found.
+        assert!(found.iter().any(|w| w.kind == Kind::P && w.peak < beats[4]));
     }
 }

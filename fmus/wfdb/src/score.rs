@@ -108,23 +108,14 @@ pub fn annotated(annotations: &[crate::Annotation], symbol: &str) -> Vec<u64> {
         .collect()
 }
 
-/// The sample intervals outside the annotated stretch, first to last
-/// annotation widened by `window` (s) at `fs`: nothing there is scored
-/// (LUDB annotates only part of each record).
-pub fn outside_annotations(
-    annotations: &[crate::Annotation],
-    fs: f64,
-    window: f64,
-) -> Vec<(u64, u64)> {
-    let (first, last) = (
+/// The stretch an annotation file covers, its first to its last annotation
+/// (samples): LUDB annotates only part of each record, from the onset of a
+/// wave to the offset of another; see [`score_in_span`].
+pub fn annotated_span(annotations: &[crate::Annotation]) -> (u64, u64) {
+    (
         annotations.first().map_or(0, |a| a.sample),
         annotations.last().map_or(0, |a| a.sample),
-    );
-    let margin = (window * fs) as u64;
-    vec![
-        (0, first.saturating_sub(margin + 1)),
-        (last + margin + 1, u64::MAX),
-    ]
+    )
 }
 
 /// The header of the beat table that [`beat_row`] fills.
@@ -217,18 +208,49 @@ pub fn score(
     from: u64,
     excluded: &[(u64, u64)],
 ) -> Score {
-    let w = (window * fs).round() as i64;
     let inside = |x: u64| excluded.iter().any(|(a, b)| (*a..=*b).contains(&x));
-    let refs: Vec<i64> = reference
+    let refs: Vec<u64> = reference
         .iter()
         .filter(|r| **r >= from && !inside(**r))
-        .map(|r| *r as i64)
+        .copied()
         .collect();
     let dets: Vec<Detection> = detections
         .iter()
         .filter(|d| d.peak >= from && !inside(d.peak))
         .copied()
         .collect();
+    matching(&refs, &dets, fs, window, |_| true)
+}
+
+/// Scores `detections` against `reference` samples (both ascending) that
+/// were annotated only over `span` ([`annotated_span`]): a detection outside
+/// it still matches a reference beat near the edge, but one without a match
+/// there is no false positive, because nobody annotated what lies there (the
+/// P wave before LUDB's first annotated QRS onset, the T wave after its last
+/// QRS offset).
+pub fn score_in_span(
+    reference: &[u64],
+    detections: &[Detection],
+    fs: f64,
+    window: f64,
+    span: (u64, u64),
+) -> Score {
+    matching(reference, detections, fs, window, |peak| {
+        (span.0..=span.1).contains(&peak)
+    })
+}
+
+/// The one-to-one matching of [`score`]; an unmatched detection is a false
+/// positive when `counts(peak)`.
+fn matching(
+    refs: &[u64],
+    dets: &[Detection],
+    fs: f64,
+    window: f64,
+    counts: impl Fn(u64) -> bool,
+) -> Score {
+    let w = (window * fs).round() as i64;
+    let refs: Vec<i64> = refs.iter().map(|r| *r as i64).collect();
     let mut s = Score {
         beats: refs.len() as u64,
         ..Score::default()
@@ -238,7 +260,7 @@ pub fn score(
         let d = dets[j].peak as i64;
         let diff = d - refs[i];
         if diff < -w {
-            s.fp += 1;
+            s.fp += u64::from(counts(dets[j].peak));
             j += 1;
         } else if diff > w {
             s.fn_ += 1;
@@ -256,7 +278,7 @@ pub fn score(
                 .get(i + 1)
                 .is_some_and(|r1| (d - r1).abs() < diff.abs());
             if next_det_better {
-                s.fp += 1;
+                s.fp += u64::from(counts(dets[j].peak));
                 j += 1;
             } else if next_ref_better {
                 s.fn_ += 1;
@@ -272,7 +294,7 @@ pub fn score(
         }
     }
     s.fn_ += (refs.len() - i) as u64;
-    s.fp += (dets.len() - j) as u64;
+    s.fp += dets[j..].iter().filter(|d| counts(d.peak)).count() as u64;
     s
 }
 
@@ -321,6 +343,20 @@ mod tests {
             (s.latencies[0] - (1055.0 - 1060.0) / 360.0).abs() < 1e-12,
             "matched to 1060"
         );
+    }
+
+    #[test]
+    fn outside_the_annotated_span_only_a_match_counts() {
+        // Annotated 1000..=3000: a detection at 960 matches the reference at
+        // 1000; the ones at 500 and 3100 have nobody to match and are not
+        // counted; the one at 2500 inside is a false positive.
+        let refs = [1000, 2000, 3000];
+        let d = det(&[500, 960, 2000, 2500, 3100], 10);
+        let s = score_in_span(&refs, &d, 360.0, 0.15, (1000, 3000));
+        assert_eq!((s.beats, s.tp, s.fp, s.fn_), (3, 2, 1, 1));
+        // Without the span every unmatched detection is false.
+        let s = score(&refs, &d, 360.0, 0.15, 0, &[]);
+        assert_eq!((s.tp, s.fp, s.fn_), (2, 3, 1));
     }
 
     #[test]

@@ -1,7 +1,7 @@
-//! `wave-eval DIR [RECORD...]`: runs the QRS, T and P detection directly (no
+//! `wave-eval [--per-record] DIR [RECORD...]`: runs the QRS, T and P detection directly (no
 //! FMU) on lead ii of LUDB records (default 1…100) and scores each wave type
 //! against the lead-ii annotations (peaks `N`, `t`, `p`; 150 ms window, one
-//! to one, outside the annotated stretch nothing counts): Se, +P, and the mean
+//! to one; outside the annotated stretch only a match counts): Se, +P, and the mean
 //! and SD of the peak-time error. A development tool for the detector.
 
 use std::path::PathBuf;
@@ -12,8 +12,15 @@ use ecg_detector::qrs::Settings;
 use ecg_detector::waves::{Kind, WaveDetector, WaveSettings};
 
 fn run() -> Result<(), String> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let dir = PathBuf::from(args.first().ok_or("usage: wave-eval DIR [RECORD...]")?);
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let per_record = args.first().is_some_and(|a| a == "--per-record");
+    if per_record {
+        args.remove(0);
+    }
+    let dir = PathBuf::from(
+        args.first()
+            .ok_or("usage: wave-eval [--per-record] DIR [RECORD...]")?,
+    );
     let records: Vec<String> = if args.len() > 1 {
         args[1..].to_vec()
     } else {
@@ -46,12 +53,16 @@ fn run() -> Result<(), String> {
                 });
             }
         }
-        // Only the annotated stretch is scored.
-        let excluded = score::outside_annotations(&ann, fs, 0.15);
+        // Outside the annotated stretch only matches count.
+        let span = score::annotated_span(&ann);
         for (k, (_, symbol, _)) in kinds.iter().enumerate() {
             let reference = score::annotated(&ann, symbol);
             found[k].sort_by_key(|d| d.peak);
-            totals[k].add(&score::score(&reference, &found[k], fs, 0.15, 0, &excluded));
+            let s = score::score_in_span(&reference, &found[k], fs, 0.15, span);
+            if per_record && k > 0 {
+                println!("{}", score::wave_row(&format!("{r}:{}", kinds[k].2), &s));
+            }
+            totals[k].add(&s);
         }
     }
     println!("{}", score::wave_header());
