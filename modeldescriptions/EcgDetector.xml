@@ -58,8 +58,8 @@
       <Real unit="s" start="0.22" min="0.1" max="0.35"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="learningTime" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="The first seconds set the peak levels; nothing is detected in them">
-      <Real unit="s" start="0.7" min="0.2" max="10"/>
+    <ScalarVariable name="learningTime" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="The first seconds set the peak levels; at their end their largest QRS is reported if its R peak is still within the QRS latency">
+      <Real unit="s" start="0.6" min="0.2" max="10"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="tThreshold" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="A T wave counts if its W_2^4 modulus-maxima pair is at least this fraction of the QRS pair at 2^4">

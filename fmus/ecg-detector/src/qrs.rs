@@ -10,7 +10,10 @@
 //! a threshold between the running signal and noise peak levels (halved once
 //! a QRS is 1.9 mean RR overdue: Pan-Tompkins' second threshold, forward
 //! only); a refractory period stops double detections, and a peak soon after
-//! a QRS with less than 0.45 of its slope is taken for a T wave. A peak is
+//! a QRS with less than 0.55 of its slope is taken for a T wave, unless it
+//! comes late in the RR interval and steep enough ([`EARLY_BEAT`]). The
+//! learning time sets the levels, and its largest peak is a QRS if it can
+//! still be decided in time. A peak is
 //! decided when the feature has fallen to half of it; a falling tail that
 //! never rose is no peak. The signal level is capped at twice the largest
 //! feature of the last 2.5 mean RR intervals, so that the threshold follows
@@ -49,7 +52,8 @@ pub struct Settings {
     pub adapt: f64,
     /// The R peak is searched this long before the feature's peak (s).
     pub r_search: f64,
-    /// The first this many seconds set the levels; nothing is detected in them.
+    /// The first this many seconds set the levels; at their end, their
+    /// largest peak is a QRS if it can still be decided in time.
     pub learning: f64,
     /// A QRS whose feature peak is below this fraction of the largest of the
     /// recent QRS peaks is doubtful: it waits (within the latency bound) for
@@ -60,6 +64,12 @@ pub struct Settings {
     pub displace: f64,
 }
 
+/// A peak in the T window is nevertheless a QRS (an early ventricular or
+/// aberrant beat, record 203) if it comes at least EARLY_BEAT.0 mean RR after
+/// the last QRS, with at least EARLY_BEAT.1 of its slope and EARLY_BEAT.2
+/// times the threshold: a T wave peaks at a fixed delay after its QRS, well
+/// before that at the rates where the window matters, and is flatter.
+const EARLY_BEAT: (f64, f64, f64) = (0.55, 0.35, 1.3);
 /// A QRS is overdue this many mean RR intervals after the last one.
 const OVERDUE: f64 = 1.9;
 
@@ -72,6 +82,10 @@ const LEVEL_SPAN: f64 = 2.5;
 /// How many recent QRS peaks set the level doubtful ones are judged by.
 const RECENT: usize = 8;
 
+/// A peak of the learning time is a QRS if at least this fraction of the
+/// learning maximum ([`QrsDetector::look_back`]).
+const LOOK_BACK: f64 = 0.5;
+
 /// How close a larger candidate must come to displace a doubtful QRS (s).
 pub const DISPLACE_WINDOW: f64 = 0.3;
 
@@ -82,10 +96,10 @@ impl Default for Settings {
             threshold: 0.12,
             refractory: 0.22,
             t_window: 0.42,
-            t_ratio: 0.45,
+            t_ratio: 0.55,
             adapt: 0.3,
             r_search: 0.18,
-            learning: 0.7,
+            learning: 0.6,
             doubt: 0.7,
             displace: 1.1,
         }
@@ -130,6 +144,8 @@ pub struct QrsDetector {
     rr_mean: Option<f64>,
     /// The running maximum of the feature over the last LEVEL_SPAN mean RR.
     fmax: VecDeque<(u64, f64)>,
+    /// The feature during the learning time, for [`QrsDetector::look_back`].
+    learned: Vec<f64>,
 }
 
 impl QrsDetector {
@@ -154,6 +170,7 @@ impl QrsDetector {
             recent: VecDeque::new(),
             rr_mean: None,
             fmax: VecDeque::new(),
+            learned: Vec::new(),
         }
     }
 
@@ -173,7 +190,7 @@ impl QrsDetector {
         let w: [f64; LEVELS] = self.wt.push(v);
         let n = self.n;
         self.n += 1;
-        let keep = ((self.s.r_search + 0.3) * WORKING_RATE) as usize;
+        let keep = ((self.s.r_search + MAX_LATENCY) * WORKING_RATE) as usize + 2;
         let win = (self.s.window * WORKING_RATE).round() as usize;
         let term = w[1] * w[1] + 2.0 * w[2] * w[2];
         self.x.push_back(v);
@@ -202,9 +219,12 @@ impl QrsDetector {
         let learn = (self.s.learning * WORKING_RATE).round().max(1.0);
         if (n as f64) < learn {
             self.learning = (self.learning.0.max(f), self.learning.1 + f / learn);
+            self.learned.push(f);
             if n + 1 == learn as u64 {
                 self.spk = self.learning.0 / 3.0;
                 self.npk = self.learning.1 / 2.0;
+                let learned = std::mem::take(&mut self.learned);
+                return self.look_back(n, &learned);
             }
             return None;
         }
@@ -279,8 +299,11 @@ impl QrsDetector {
             && match self.last_qrs {
                 Some((t_last, s_last)) => {
                     let dt = r_time - t_last;
-                    dt >= self.s.refractory
-                        && !(dt < self.s.t_window && slope < self.s.t_ratio * s_last)
+                    let t_wave = dt < self.s.t_window && slope < self.s.t_ratio * s_last;
+                    let early_beat = self.rr_mean.is_some_and(|rr| dt >= EARLY_BEAT.0 * rr)
+                        && slope >= EARLY_BEAT.1 * s_last
+                        && peak >= EARLY_BEAT.2 * thr;
+                    dt >= self.s.refractory && (!t_wave || early_beat)
                 }
                 None => true,
             };
@@ -293,6 +316,38 @@ impl QrsDetector {
             out = Some(self.accept(r_time, peak, slope));
         }
         out
+    }
+
+    /// At the end of the learning time (working sample `n`), the QRS inside
+    /// it that can still be decided: the largest peak of the `learned`
+    /// feature, if it was at least [`LOOK_BACK`] of the learning maximum
+    /// (no P or T wave comes near that), has fallen to half since, and its R
+    /// peak lies within [`MAX_LATENCY`] of now.
+    fn look_back(&mut self, n: u64, learned: &[f64]) -> Option<Qrs> {
+        let now = n as f64 / WORKING_RATE;
+        let start = n + 1 - learned.len() as u64;
+        let mut best: Option<(u64, f64)> = None;
+        for (i, f) in learned.iter().enumerate() {
+            let fallen = learned[i..].iter().any(|g| *g < 0.5 * f);
+            let rose = i > 0 && learned[i - 1] < *f;
+            if fallen && rose && *f >= LOOK_BACK * self.learning.0 && best.is_none_or(|b| *f > b.1)
+            {
+                best = Some((start + i as u64, *f));
+            }
+        }
+        let (pn, peak) = best?;
+        let r_time = self.r_peak(n, pn);
+        if now - r_time > MAX_LATENCY - 1.0 / WORKING_RATE {
+            return None;
+        }
+        let slope = self
+            .slopes
+            .iter()
+            .rev()
+            .skip((n - pn) as usize)
+            .take((self.s.window * WORKING_RATE).round() as usize)
+            .fold(0.0f64, |m, s| m.max(*s));
+        Some(self.accept(r_time, peak, slope))
     }
 
     /// The largest feature peak of the recent QRS complexes (the signal
@@ -355,6 +410,8 @@ impl QrsDetector {
 
 /// The most samples any of the detector's queues holds.
 const QUEUE_MAX: usize = 4 * WORKING_RATE as usize;
+/// The most learning-time feature samples (learningTime at most 10 s).
+const LEARNED_MAX: usize = 10 * WORKING_RATE as usize + 1;
 
 impl Persist for QrsDetector {
     fn save(&self, w: &mut StateWriter) {
@@ -373,6 +430,7 @@ impl Persist for QrsDetector {
         put_opt(w, self.last_qrs.map(|(t, s)| [t, s]));
         put_opt(w, self.pending.map(|(n, t, p, s)| [n as f64, t, p, s]));
         put_opt(w, self.rr_mean.map(|m| [m]));
+        put_deque(w, &self.learned.iter().copied().collect());
         w.put_u64(self.fmax.len() as u64);
         for (m, v) in &self.fmax {
             w.put_u64(*m);
@@ -403,6 +461,7 @@ impl Persist for QrsDetector {
             None => None,
         };
         self.rr_mean = get_opt::<1>(r, "mean RR")?.map(|[m]| m);
+        self.learned = get_deque(r, LEARNED_MAX, "learning feature")?.into();
         let k = r.u64("feature maxima")?;
         if k > 64 * QUEUE_MAX as u64 {
             return Err(StateError(format!(
@@ -451,6 +510,67 @@ mod tests {
                 "latency {}",
                 q.decided - q.peak
             );
+        }
+    }
+
+    fn detect(fs: f64, x: &[f64]) -> Vec<Qrs> {
+        let mut det = QrsDetector::new(fs, Settings::default());
+        x.iter().filter_map(|v| det.push(*v)).collect()
+    }
+
+    /// The largest QRS of the learning time (0.6 s) is reported at its end
+    /// when its R peak lies within MAX_LATENCY of it (0.35 s), and not when
+    /// it would be too late (0.15 s).
+    #[test]
+    fn a_qrs_of_the_learning_time_is_reported_while_in_time() {
+        let fs = 360.0;
+        for (first, reported) in [(0.35, true), (0.15, false)] {
+            let beats: Vec<f64> = (0..8).map(|k| first + 0.8 * k as f64).collect();
+            let found = detect(fs, &crate::test_signal::beats_at(fs, 6.5, &beats));
+            let learning = Settings::default().learning;
+            assert_eq!(
+                found.iter().any(|q| (q.peak - first).abs() < 0.01),
+                reported,
+                "first beat at {first}: {found:?}"
+            );
+            assert_eq!(found.len(), beats.len() - usize::from(!reported));
+            for q in &found {
+                assert!(q.decided - q.peak <= MAX_LATENCY, "{q:?}");
+                if q.peak < learning {
+                    assert!((q.decided - learning).abs() < 0.01, "{q:?}");
+                }
+            }
+        }
+    }
+
+    /// Beats every 0.7 s from 0.5 s (T wave 0.3 mV, σ 40 ms, 250 ms after
+    /// R) and, after the fifth, a wide ectopic beat (1 mV, σ 30 ms): its slope
+    /// at 2^3 is 0.47 of the QRS's, a T wave's by slope alone. 0.4 s after
+    /// the QRS (0.57 RR, over EARLY_BEAT's 0.55) it is a QRS; 0.3 s after
+    /// (0.43 RR) it is taken for a T wave. No T wave is taken for a QRS.
+    #[test]
+    fn an_early_wide_beat_in_the_t_window_is_a_qrs_late_enough() {
+        let fs = 360.0;
+        let beats: Vec<f64> = (0..12).map(|k| 0.5 + 0.7 * k as f64).collect();
+        for (delay, is_qrs) in [(0.4, true), (0.3, false)] {
+            let ectopic = beats[5] + delay;
+            let mut x = crate::test_signal::beats_at(fs, 9.0, &beats);
+            for (i, v) in x.iter_mut().enumerate() {
+                let d = i as f64 / fs - ectopic;
+                *v += (-d * d / (2.0 * 0.03f64.powi(2))).exp();
+            }
+            let found = detect(fs, &x);
+            assert_eq!(
+                found.iter().any(|q| (q.peak - ectopic).abs() < 0.03),
+                is_qrs,
+                "ectopic beat {delay} s after a QRS: {found:?}"
+            );
+            let normal = found
+                .iter()
+                .filter(|q| beats.iter().any(|b| (q.peak - b).abs() < 0.01))
+                .count();
+            assert_eq!(normal + usize::from(is_qrs), found.len(), "{found:?}");
+            assert!(normal >= beats.len() - 2, "{found:?}");
         }
     }
 }
