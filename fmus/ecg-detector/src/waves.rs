@@ -286,7 +286,7 @@ impl WaveDetector {
                 let b = r - self.s.p_window.1;
                 if b > a
                     && let Some(pairs) = self.pairs_in(a, b)
-                    && let Some((largest_peak, _)) = largest(pairs.clone())
+                    && let Some((largest_peak, _)) = largest(pairs.iter().copied())
                 {
                     if let Some(peak) = self.p_wave(r, &pairs) {
                         out.push(Wave {
@@ -325,8 +325,7 @@ impl WaveDetector {
         let fitting = pairs
             .iter()
             .filter(|(peak, size)| *size >= min_size && expected(r - peak))
-            .copied()
-            .collect();
+            .copied();
         largest(fitting).map(|(peak, _)| peak)
     }
 
@@ -340,7 +339,7 @@ impl WaveDetector {
     }
 }
 /// The pair of largest size (the first of equals).
-fn largest(pairs: Vec<(f64, f64)>) -> Option<(f64, f64)> {
+fn largest(pairs: impl IntoIterator<Item = (f64, f64)>) -> Option<(f64, f64)> {
     pairs.into_iter().fold(None, |best, p| match best {
         Some((_, s)) if p.1 <= s => best,
         _ => Some(p),
