@@ -199,12 +199,22 @@ impl WaveDetector {
     /// The largest opposite-sign pair of W_2^4 extrema in the signal-time
     /// window [a, b] (s): (peak time, pair size).
     fn pair_in(&self, a: f64, b: f64) -> Option<(f64, f64)> {
-        largest(self.pairs_in(a, b)?)
+        let pairs = self.pairs_in(a, b)?;
+        let best = largest(pairs.iter().map(|p| (p, p.size)))?.0;
+        Some((self.peak_of(best), best.size))
+    }
+
+    /// The wave's peak for a pair: the signal's largest deviation from the
+    /// chord between its extrema, or the zero crossing where the signal is
+    /// not kept.
+    fn peak_of(&self, p: &Pair) -> f64 {
+        self.peak_between(p.m1, p.m2)
+            .unwrap_or(p.zero_crossing / WORKING_RATE)
     }
 
     /// Every opposite-sign pair of W_2^4 extrema in the signal-time window
-    /// [a, b] (s): (peak time, pair size); None if the window is not kept.
-    fn pairs_in(&self, a: f64, b: f64) -> Option<Vec<(f64, f64)>> {
+    /// [a, b] (s); None if the window is not kept.
+    fn pairs_in(&self, a: f64, b: f64) -> Option<Vec<Pair>> {
         let (ma, mb) = ((a * WORKING_RATE).ceil(), (b * WORKING_RATE).floor());
         let mut ext: Vec<(f64, f64)> = Vec::new();
         let mut m = ma + 1.0;
@@ -221,11 +231,12 @@ impl WaveDetector {
                 if v1.signum() == v2.signum() {
                     continue;
                 }
-                let size = v1.abs().min(v2.abs());
-                // The peak between them; the zero crossing where the signal is short.
-                let zc = m1 + (m2 - m1) * v1.abs() / (v1.abs() + v2.abs());
-                let peak = self.peak_between(*m1, *m2).unwrap_or(zc / WORKING_RATE);
-                pairs.push((peak, size));
+                pairs.push(Pair {
+                    m1: *m1,
+                    m2: *m2,
+                    zero_crossing: m1 + (m2 - m1) * v1.abs() / (v1.abs() + v2.abs()),
+                    size: v1.abs().min(v2.abs()),
+                });
             }
         }
         Some(pairs)
@@ -286,8 +297,9 @@ impl WaveDetector {
                 let b = r - self.s.p_window.1;
                 if b > a
                     && let Some(pairs) = self.pairs_in(a, b)
-                    && let Some((largest_peak, _)) = largest(pairs.iter().copied())
+                    && let Some((largest, _)) = largest(pairs.iter().map(|p| (p, p.size)))
                 {
+                    let largest_peak = self.peak_of(largest);
                     if let Some(peak) = self.p_wave(r, &pairs) {
                         out.push(Wave {
                             kind: Kind::P,
@@ -313,7 +325,7 @@ impl WaveDetector {
     /// the largest pair at least `p_threshold` of the QRS's size whose PR
     /// interval agrees with the recent beats' median, or with [`PR_RANGE`]
     /// at the first beat; none in an irregular rhythm.
-    fn p_wave(&self, r: f64, pairs: &[(f64, f64)]) -> Option<f64> {
+    fn p_wave(&self, r: f64, pairs: &[Pair]) -> Option<f64> {
         if irregular_rr(&self.rr) {
             return None;
         }
@@ -324,8 +336,9 @@ impl WaveDetector {
         let min_size = self.s.p_threshold * self.qrs_size;
         let fitting = pairs
             .iter()
-            .filter(|(peak, size)| *size >= min_size && expected(r - peak))
-            .copied();
+            .filter(|p| p.size >= min_size)
+            .map(|p| (self.peak_of(p), p.size))
+            .filter(|(peak, _)| expected(r - peak));
         largest(fitting).map(|(peak, _)| peak)
     }
 
@@ -338,8 +351,19 @@ impl WaveDetector {
         self.s.t_window.1.min(self.s.t_rr * rr)
     }
 }
-/// The pair of largest size (the first of equals).
-fn largest(pairs: impl IntoIterator<Item = (f64, f64)>) -> Option<(f64, f64)> {
+/// An opposite-sign pair of W_2^4 modulus maxima at working samples m1 < m2.
+#[derive(Clone, Copy, Debug)]
+struct Pair {
+    m1: f64,
+    m2: f64,
+    /// Where W_2^4 crosses zero between them, interpolated (working samples).
+    zero_crossing: f64,
+    /// The smaller of the two moduli.
+    size: f64,
+}
+
+/// The item of largest size in (item, size) pairs (the first of equals).
+fn largest<T>(pairs: impl IntoIterator<Item = (T, f64)>) -> Option<(T, f64)> {
     pairs.into_iter().fold(None, |best, p| match best {
         Some((_, s)) if p.1 <= s => best,
         _ => Some(p),
