@@ -70,6 +70,7 @@ pub struct Settings {
 /// times the threshold: a T wave peaks at a fixed delay after its QRS, well
 /// before that at the rates where the window matters, and is flatter.
 const EARLY_BEAT: (f64, f64, f64) = (0.55, 0.35, 1.3);
+
 /// A QRS is overdue this many mean RR intervals after the last one.
 const OVERDUE: f64 = 1.9;
 
@@ -325,7 +326,7 @@ impl QrsDetector {
     /// peak lies within [`MAX_LATENCY`] of now.
     fn look_back(&mut self, n: u64, learned: &[f64]) -> Option<Qrs> {
         let now = n as f64 / WORKING_RATE;
-        let start = n + 1 - learned.len() as u64;
+        let start = (n + 1).saturating_sub(learned.len() as u64);
         let mut best: Option<(u64, f64)> = None;
         for (i, f) in learned.iter().enumerate() {
             let fallen = learned[i..].iter().any(|g| *g < 0.5 * f);
