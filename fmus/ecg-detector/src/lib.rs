@@ -16,15 +16,16 @@
 //!
 //! Measured through the FMU and the master (`armc ecg-bench`):
 //!
-//! - MIT-BIH DS1 (22 records, 51,021 beats, whole records): Se 99.76 %,
-//!   +P 99.85 %, DER 0.39 %, median decision latency 147 ms. The issue's
-//!   target DER of 0.33 % (Bahoura's errors on these records) is not reached:
-//!   records 203 (multiform PVCs), 108 (tall P waves, noise), 208 and 116
-//!   (two amplitude drop-outs) make most of the errors.
-//! - LUDB 1-100, lead ii: QRS Se 100 % / +P 99.12 %; T Se 98.02 % / +P
-//!   98.26 %, peak error −0.2 ± 16.9 ms; P Se 95.06 % / +P 85.46 %, peak
-//!   error 3.1 ± 12.3 ms (the P false detections come from atrial
-//!   fibrillation and flutter, where no P wave is annotated).
+//! - MIT-BIH DS1 (22 records, 51,021 beats, whole records): Se 99.81 %,
+//!   +P 99.87 %, DER 0.31 % (Bahoura's errors on these records: about
+//!   0.33 %), median decision latency 147 ms. Records 203 (multiform PVCs),
+//!   108 (tall P waves, noise), 208 and 116 (noisy, clipped stretches) make
+//!   most of the errors.
+//! - LUDB 1-100, lead ii: QRS Se 100 % / +P 99.12 %; T Se 98.14 % / +P
+//!   98.39 %, peak error −0.3 ± 17.1 ms; P Se 97.16 % / +P 92.98 %, peak
+//!   error 1.3 ± 12.0 ms (most P false detections come from atrial flutter,
+//!   atrial fibrillation with a regular-looking rhythm and paced records,
+//!   where no P wave is annotated).
 
 pub mod cycle;
 pub mod detector;

@@ -26,7 +26,7 @@
 use std::collections::VecDeque;
 
 use crate::resample::Resampler;
-use crate::state::{Persist, count_of, get_deque, get_opt, put_deque, put_opt};
+use crate::state::{Persist, count_of, get_deque, get_opt, push_bounded, put_deque, put_opt};
 use crate::wavelet::{Dyadic, LEVELS};
 use armc_fmi2::{StateError, StateReader, StateWriter};
 
@@ -146,7 +146,7 @@ pub struct QrsDetector {
     /// The running maximum of the feature over the last LEVEL_SPAN mean RR.
     fmax: VecDeque<(u64, f64)>,
     /// The feature during the learning time, for [`QrsDetector::look_back`].
-    learned: Vec<f64>,
+    learned: VecDeque<f64>,
 }
 
 impl QrsDetector {
@@ -171,7 +171,7 @@ impl QrsDetector {
             recent: VecDeque::new(),
             rr_mean: None,
             fmax: VecDeque::new(),
-            learned: Vec::new(),
+            learned: VecDeque::new(),
         }
     }
 
@@ -220,12 +220,12 @@ impl QrsDetector {
         let learn = (self.s.learning * WORKING_RATE).round().max(1.0);
         if (n as f64) < learn {
             self.learning = (self.learning.0.max(f), self.learning.1 + f / learn);
-            self.learned.push(f);
+            self.learned.push_back(f);
             if n + 1 == learn as u64 {
                 self.spk = self.learning.0 / 3.0;
                 self.npk = self.learning.1 / 2.0;
-                let learned = std::mem::take(&mut self.learned);
-                return self.look_back(n, &learned);
+                let mut learned = std::mem::take(&mut self.learned);
+                return self.look_back(n, learned.make_contiguous());
             }
             return None;
         }
@@ -366,10 +366,7 @@ impl QrsDetector {
 
     /// Takes a QRS: the signal level follows its peak.
     fn accept(&mut self, r_time: f64, peak: f64, slope: f64) -> Qrs {
-        self.recent.push_back(peak);
-        if self.recent.len() > RECENT {
-            self.recent.pop_front();
-        }
+        push_bounded(&mut self.recent, peak, RECENT);
         let r = self.s.adapt;
         self.spk = (1.0 - r) * self.spk + r * peak;
         if let Some((t_last, _)) = self.last_qrs {
@@ -431,7 +428,7 @@ impl Persist for QrsDetector {
         put_opt(w, self.last_qrs.map(|(t, s)| [t, s]));
         put_opt(w, self.pending.map(|(n, t, p, s)| [n as f64, t, p, s]));
         put_opt(w, self.rr_mean.map(|m| [m]));
-        put_deque(w, &self.learned.iter().copied().collect());
+        put_deque(w, &self.learned);
         w.put_u64(self.fmax.len() as u64);
         for (m, v) in &self.fmax {
             w.put_u64(*m);
@@ -462,7 +459,7 @@ impl Persist for QrsDetector {
             None => None,
         };
         self.rr_mean = get_opt::<1>(r, "mean RR")?.map(|[m]| m);
-        self.learned = get_deque(r, LEARNED_MAX, "learning feature")?.into();
+        self.learned = get_deque(r, LEARNED_MAX, "learning feature")?;
         let k = r.u64("feature maxima")?;
         if k > 64 * QUEUE_MAX as u64 {
             return Err(StateError(format!(

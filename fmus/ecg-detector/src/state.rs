@@ -17,6 +17,14 @@ pub trait Persist {
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError>;
 }
 
+/// Appends `x` to a history of at most `n` numbers, dropping the oldest.
+pub fn push_bounded(q: &mut VecDeque<f64>, x: f64, n: usize) {
+    q.push_back(x);
+    if q.len() > n {
+        q.pop_front();
+    }
+}
+
 /// Writes a queue of numbers (length first).
 pub fn put_deque(w: &mut StateWriter, v: &VecDeque<f64>) {
     w.put_u64(v.len() as u64);

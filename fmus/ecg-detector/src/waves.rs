@@ -20,7 +20,7 @@ use std::collections::VecDeque;
 
 use crate::qrs::{Qrs, QrsDetector, Settings, WORKING_RATE};
 use crate::resample::Resampler;
-use crate::state::{Persist, get_deque, get_opt, put_deque, put_opt};
+use crate::state::{Persist, get_deque, get_opt, push_bounded, put_deque, put_opt};
 use crate::wavelet::Dyadic;
 use armc_fmi2::{StateError, StateReader, StateWriter};
 
@@ -375,14 +375,6 @@ fn median(v: &VecDeque<f64>) -> Option<f64> {
     let mut s: Vec<f64> = v.iter().copied().collect();
     s.sort_by(f64::total_cmp);
     s.get(s.len() / 2).copied()
-}
-
-/// Appends `x`, dropping the oldest beyond `n`.
-fn push_bounded(q: &mut VecDeque<f64>, x: f64, n: usize) {
-    q.push_back(x);
-    if q.len() > n {
-        q.pop_front();
-    }
 }
 
 impl Persist for WaveDetector {
