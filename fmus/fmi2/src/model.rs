@@ -18,6 +18,31 @@ pub struct Environment {
     pub resource_dir: Option<PathBuf>,
 }
 
+impl Environment {
+    /// The file a String parameter `parameter` names: an absolute path, or a
+    /// path relative to the FMU's resources directory or else to the working
+    /// directory. The error names the parameter and every place looked in.
+    pub fn resolve_file(&self, parameter: &str, name: &str) -> Result<PathBuf, String> {
+        let p = std::path::Path::new(name);
+        let mut tried = Vec::new();
+        if p.is_absolute() {
+            tried.push(p.to_owned());
+        } else {
+            if let Some(r) = &self.resource_dir {
+                tried.push(r.join(p));
+            }
+            tried.push(p.to_owned());
+        }
+        tried.iter().find(|c| c.is_file()).cloned().ok_or_else(|| {
+            let t: Vec<String> = tried.iter().map(|c| c.display().to_string()).collect();
+            format!(
+                "{parameter} '{name}' not found (looked for {})",
+                t.join(", ")
+            )
+        })
+    }
+}
+
 /// Why [`Model::configure`] is called.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {

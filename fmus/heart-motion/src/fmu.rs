@@ -75,7 +75,7 @@ impl HeartMotion {
         if file.is_empty() {
             return Generator::synthetic(&c);
         }
-        let path = replay::resolve(&file, self.env.resource_dir.as_deref())?;
+        let path = self.env.resolve_file("replayFile", &file)?;
         if path.extension().is_some_and(|e| e == "hea") {
             replay::wfdb(&c, &path, v.string(vr::ECGCHANNEL))
         } else {

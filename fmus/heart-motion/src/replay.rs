@@ -2,7 +2,7 @@
 //! WFDB record whose ECG channel is replayed and whose annotated beats drive
 //! the motion model.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use crate::beats::Beat;
 use crate::generator::{Config, Generator, Sample};
@@ -10,27 +10,6 @@ use crate::generator::{Config, Generator, Sample};
 /// Ventricular beats (annotation symbols) alter the contraction.
 fn is_ventricular(symbol: &str) -> bool {
     matches!(symbol, "V" | "E" | "F")
-}
-
-/// Finds `name`: absolute, in `resources`, or relative to the working directory.
-pub fn resolve(name: &str, resources: Option<&Path>) -> Result<PathBuf, String> {
-    let p = Path::new(name);
-    let mut tried = Vec::new();
-    if p.is_absolute() {
-        tried.push(p.to_owned());
-    } else {
-        if let Some(r) = resources {
-            tried.push(r.join(p));
-        }
-        tried.push(p.to_owned());
-    }
-    tried.iter().find(|c| c.is_file()).cloned().ok_or_else(|| {
-        let t: Vec<String> = tried.iter().map(|c| c.display().to_string()).collect();
-        format!(
-            "replayFile '{name}' not found (looked for {})",
-            t.join(", ")
-        )
-    })
 }
 
 /// A WFDB record: channel `channel` of `hea`, beats from the `.atr` beside it.
@@ -210,8 +189,12 @@ mod tests {
                 .unwrap_err()
                 .contains("uniformly sampled")
         );
+        let env = armc_fmi2::Environment {
+            resource_dir: Some(d.clone()),
+            ..Default::default()
+        };
         assert!(
-            resolve("nope.csv", Some(&d))
+            env.resolve_file("replayFile", "nope.csv")
                 .unwrap_err()
                 .contains("not found")
         );

@@ -1,0 +1,174 @@
+//! The complementary filter pair of sections 3.2 and 5.1, per axis: a
+//! low-pass against measurement noise (2nd-order Chebyshev type II at 26 Hz)
+//! and a low-pass that takes the breathing out of the noise-filtered signal
+//! (10th-order Chebyshev type II at 1 Hz). The heartbeat component is what
+//! the second leaves: h = y₂₆ − b, so that y₂₆ = b + h exactly.
+
+use armc_fmi2::{StateError, StateReader, StateWriter};
+use armc_iir::{Cheby2, SosCascade};
+
+/// The two filter specifications.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FilterSettings {
+    /// Noise low-pass (default: order 2, 26 Hz, 10 dB).
+    pub noise: Cheby2,
+    /// Breathing low-pass (default: order 10, 1 Hz, 10 dB).
+    pub breathing: Cheby2,
+}
+
+/// The stop-band attenuation of both filters by default (dB), and why: of
+/// the Chebyshev type II designs with the thesis's orders and edges, a
+/// smaller attenuation has less delay in the pass band (the noise filter's
+/// group delay at 2 Hz: 9.1 ms at 10 dB, 19.0 ms at 20 dB, 36.9 ms at 30 dB;
+/// the breathing filter's at 0.37 Hz: 0.25 s at 10 dB, 0.36 s at 20 dB),
+/// and delay is what costs a predictor most. 10 dB still takes the noise
+/// above 26 Hz down by a factor ≥ 3.2 and the heartbeat's 2 Hz fundamental
+/// out of the breathing by a factor ≥ 3.2; the prediction benchmark's
+/// error is smallest there of 3, 6, 10 and 20 dB (measured on seed 2, not
+/// the reported seed).
+pub const DEFAULT_ATTENUATION_DB: f64 = 10.0;
+
+impl FilterSettings {
+    /// Section 5.1's pair at sampling rate `fs`.
+    pub fn thesis(fs: f64) -> FilterSettings {
+        FilterSettings {
+            noise: Cheby2 {
+                order: 2,
+                attenuation_db: DEFAULT_ATTENUATION_DB,
+                edge_hz: 26.0,
+                fs,
+            },
+            breathing: Cheby2 {
+                order: 10,
+                attenuation_db: DEFAULT_ATTENUATION_DB,
+                edge_hz: 1.0,
+                fs,
+            },
+        }
+    }
+}
+
+/// One output sample of the pair.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Split {
+    /// Noise-filtered position y₂₆.
+    pub filtered: f64,
+    /// Breathing component b.
+    pub breathing: f64,
+    /// Heartbeat component h = y₂₆ − b.
+    pub heartbeat: f64,
+}
+
+/// The pair for one axis, with its state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Complementary {
+    noise: SosCascade,
+    breathing: SosCascade,
+    started: bool,
+}
+
+impl Complementary {
+    /// Designs both filters; an impossible specification is an error that says which.
+    pub fn new(s: &FilterSettings) -> Result<Complementary, String> {
+        let noise = s.noise.design().map_err(|e| format!("noise filter: {e}"))?;
+        let breathing = s
+            .breathing
+            .design()
+            .map_err(|e| format!("breathing filter: {e}"))?;
+        Ok(Complementary {
+            noise: SosCascade::new(&noise),
+            breathing: SosCascade::new(&breathing),
+            started: false,
+        })
+    }
+
+    /// Filters the next sample. The first sample settles both filters to it,
+    /// so a signal that starts away from zero starts without a transient.
+    pub fn step(&mut self, x: f64) -> Split {
+        if !self.started {
+            self.noise.settle(x);
+            self.breathing.settle(x);
+            self.started = true;
+        }
+        let filtered = self.noise.step(x);
+        let breathing = self.breathing.step(filtered);
+        Split {
+            filtered,
+            breathing,
+            heartbeat: filtered - breathing,
+        }
+    }
+
+    /// The noise filter's group delay at `f` Hz (s).
+    pub fn noise_delay(&self, f: f64, fs: f64) -> f64 {
+        self.noise.group_delay(f, fs) / fs
+    }
+
+    /// The breathing filter's group delay at `f` Hz (s).
+    pub fn breathing_delay(&self, f: f64, fs: f64) -> f64 {
+        self.breathing.group_delay(f, fs) / fs
+    }
+
+    /// Writes the state.
+    pub fn save(&self, w: &mut StateWriter) {
+        w.put_bool(self.started);
+        for f in [&self.noise, &self.breathing] {
+            w.put_f64s(&f.state().collect::<Vec<_>>());
+        }
+    }
+
+    /// Reads what [`Complementary::save`] wrote into a pair of the same design.
+    pub fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        self.started = r.bool("filters started")?;
+        for (f, what) in [
+            (&mut self.noise, "noise filter state"),
+            (&mut self.breathing, "breathing filter state"),
+        ] {
+            let n = f.state().count();
+            let v = r.f64s_exact(n, what)?;
+            f.set_state(&v)
+                .ok_or_else(|| StateError(format!("{what}: wrong length")))?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn components_add_up_and_a_constant_passes_as_breathing() {
+        let mut c = Complementary::new(&FilterSettings::thesis(2000.0)).unwrap();
+        for i in 0..4000 {
+            let x = 3.0 + (i as f64 * 0.01).sin();
+            let s = c.step(x);
+            assert!((s.breathing + s.heartbeat - s.filtered).abs() < 1e-12);
+        }
+        let mut c = Complementary::new(&FilterSettings::thesis(2000.0)).unwrap();
+        for _ in 0..100 {
+            let s = c.step(-4.5);
+            assert!((s.breathing + 4.5).abs() < 1e-9 && s.heartbeat.abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn breathing_and_heartbeat_are_separated() {
+        // 0.37 Hz breathing and a 2 Hz heartbeat, section 2.2's frequencies:
+        // after the transients the breathing output holds the first (its
+        // pass band is flat) and at most 10^(−10/20) of the second.
+        let fs = 2000.0;
+        let mut c = Complementary::new(&FilterSettings::thesis(fs)).unwrap();
+        let (mut b_hb, mut n) = (0.0, 0.0);
+        for i in 0..(40.0 * fs) as usize {
+            let t = i as f64 / fs;
+            let s = c.step((2.0 * std::f64::consts::PI * 2.0 * t).sin());
+            if t > 20.0 {
+                b_hb += s.breathing * s.breathing;
+                n += 1.0;
+            }
+        }
+        let rms = (b_hb / n).sqrt();
+        assert!(rms < 10f64.powf(-0.5) / 2f64.sqrt(), "{rms}");
+    }
+}
