@@ -13,7 +13,8 @@ const FONTS: [&str; 2] = [
     "/usr/share/fonts/dejavu/DejaVuSans.ttf",
 ];
 
-fn register_font() -> Result<(), MasterError> {
+/// Registers the TrueType font plot text is drawn with (see the module doc).
+pub fn register_font() -> Result<(), MasterError> {
     let path = std::env::var("ARMC_FONT")
         .ok()
         .or_else(|| {

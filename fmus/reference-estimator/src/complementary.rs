@@ -20,12 +20,12 @@ pub struct FilterSettings {
 /// the Chebyshev type II designs with the thesis's orders and edges, a
 /// smaller attenuation has less delay in the pass band (the noise filter's
 /// group delay at 2 Hz: 9.1 ms at 10 dB, 19.0 ms at 20 dB, 36.9 ms at 30 dB;
-/// the breathing filter's at 0.37 Hz: 0.25 s at 10 dB, 0.36 s at 20 dB),
-/// and delay is what costs a predictor most. 10 dB still takes the noise
-/// above 26 Hz down by a factor ≥ 3.2 and the heartbeat's 2 Hz fundamental
-/// out of the breathing by a factor ≥ 3.2; the prediction benchmark's
-/// error is smallest there of 3, 6, 10 and 20 dB (measured on seed 2, not
-/// the reported seed).
+/// the breathing filter's at 0.37 Hz: 0.22 s at 10 dB, 0.36 s at 20 dB),
+/// and delay is what costs a predictor most. Measured on the prediction
+/// benchmark with seed 2 (not the reported seed 1), ecg mode, 20 s: 6 dB
+/// 0.853 mm, 10 dB 0.876 mm, 20 dB 1.156 mm. 6 dB is 3 % better but lets
+/// half of the heartbeat's 2 Hz fundamental into the breathing output (the
+/// controller's feedback path); 10 dB keeps it to a third.
 pub const DEFAULT_ATTENUATION_DB: f64 = 10.0;
 
 impl FilterSettings {

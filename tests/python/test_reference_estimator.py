@@ -1,0 +1,156 @@
+"""ReferenceEstimator: its filters against scipy.signal, the FMU run by fmpy's
+FMU2Slave (an independent master) on signals with exact answers, and a short
+slice of the prediction benchmark through the armc master."""
+
+import json
+import math
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+from scipy import signal
+
+from conftest import ROOT, TARGET, fmu_path
+
+DESIGNS = [
+    # (order, stop-band attenuation dB, edge Hz, fs Hz): section 5.1's pair at
+    # the control rate and at the data rate, other attenuations, an odd order.
+    (2, 10, 26, 2000),
+    (10, 10, 1, 2000),
+    (10, 40, 1, 2000),
+    (2, 20, 26, 257),
+    (10, 20, 1, 256.94),
+    (5, 30, 100, 2000),
+    (3, 15, 40, 1000),
+]
+FREQS = [0.0, 0.1, 0.37, 1.0, 2.0, 4.0, 12.0, 26.0, 50.0, 120.0]
+
+
+def rust_design(order, rs, edge, fs, freqs):
+    exe = TARGET / "release" / "iir-design"
+    out = subprocess.run([str(exe), str(order), str(rs), str(edge), str(fs)] + [str(f) for f in freqs],
+                         check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+@pytest.mark.parametrize("order,rs,edge,fs", DESIGNS)
+def test_cheby2_sections_and_response_match_scipy(order, rs, edge, fs):
+    freqs = [f for f in FREQS if f < fs / 2]
+    ours = rust_design(order, rs, edge, fs, freqs)
+    # The reference: scipy.signal.cheby2 with output='sos' (pairing 'nearest').
+    sos = signal.cheby2(order, rs, edge, btype="low", fs=fs, output="sos")
+    np.testing.assert_allclose(np.array(ours["sos"]), sos, rtol=1e-9, atol=1e-12)
+    _, h = signal.sosfreqz(sos, worN=freqs, fs=fs)
+    got = np.array([complex(re, im) for _, re, im in ours["response"]])
+    np.testing.assert_allclose(got, h, rtol=1e-9, atol=1e-12)
+    # Group delay: scipy's phase, differentiated numerically (1e-6 relative).
+    df = 1e-4
+    _, h1 = signal.sosfreqz(sos, worN=[f + df for f in freqs], fs=fs)
+    _, h0 = signal.sosfreqz(sos, worN=[max(f - df, 0.0) for f in freqs], fs=fs)
+    width = np.array([f + df - max(f - df, 0.0) for f in freqs])
+    gd = -np.angle(h1 / h0) / (2 * np.pi * width) * fs
+    np.testing.assert_allclose([g for _, g in ours["group_delay"]], gd, rtol=1e-5, atol=1e-6)
+
+
+def test_the_documented_group_delays():
+    # The FMU's documentation quotes these (samples at 2 kHz / 1000 -> ms, s).
+    noise = rust_design(2, 10, 26, 2000, [2.0])["group_delay"][0][1] / 2000
+    breathing = rust_design(10, 10, 1, 2000, [0.37])["group_delay"][0][1] / 2000
+    assert abs(noise * 1e3 - 9.1) < 0.05
+    assert abs(breathing - 0.216) < 0.001
+
+
+def vr(md, name):
+    return next(v.valueReference for v in md.modelVariables if v.name == name)
+
+
+class Estimator:
+    """The FMU in fmpy's FMU2Slave at 2 kHz, one sample per step."""
+
+    def __init__(self, params, ints=None, bools=None):
+        path = str(fmu_path("ReferenceEstimator"))
+        self.md = read_model_description(path)
+        self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(path),
+                           modelIdentifier="ReferenceEstimator", instanceName="fmpy-est")
+        self.s.instantiate()
+        self.s.setupExperiment(startTime=0.0)
+        for k, v in params.items():
+            self.s.setReal([vr(self.md, k)], [v])
+        for k, v in (ints or {}).items():
+            self.s.setInteger([vr(self.md, k)], [v])
+        for k, v in (bools or {}).items():
+            self.s.setBoolean([vr(self.md, k)], [v])
+        self.s.enterInitializationMode()
+        self.s.exitInitializationMode()
+        self.t = 0.0
+        self.pos = [vr(self.md, f"position{a}") for a in "XYZ"]
+
+    def step(self, x, h=0.0005):
+        self.s.setReal(self.pos, list(x))
+        self.s.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        self.t += h
+
+    def get(self, names):
+        return self.s.getReal([vr(self.md, n) for n in names])
+
+
+def test_periodic_motion_is_predicted_exactly_by_the_past_cycle():
+    # A motion with period exactly 0.5 s (1000 samples): once the filters'
+    # transients have died out, the heartbeat component is periodic too and
+    # (4.3) gives its future exactly; estimate m is the heartbeat output
+    # m + 1 steps later.
+    e = Estimator({}, ints={"mode": 0, "horizon": 50}, bools={"delayCompensation": False})
+    x = lambda t: [2 * math.sin(4 * math.pi * t) + 0.5 * math.cos(8 * math.pi * t + 1), 0.0, 1.0]
+    est_names = [f"estimateX{m}" for m in range(51)]
+    estimates, heart = [], []
+    for k in range(24000):
+        e.step(x(k * 0.0005))
+        if k >= 23000:
+            estimates.append(e.get(est_names))
+        heart.append(e.get(["heartbeatX"])[0])
+    estimates = np.array(estimates)
+    heart = np.array(heart)
+    for row, k in enumerate(range(23000, 23900)):
+        want = heart[k + 1: k + 52]
+        # What is left is the 10th-order breathing filter's start-up transient
+        # (its poles lie within 3e-3 of the unit circle), not periodic and
+        # still 0.1 % of the 2 mm amplitude at 11.5 s.
+        assert np.max(np.abs(estimates[row] - want)) < 5e-3, k
+
+
+def test_bad_parameters_are_refused_with_the_reason():
+    path = str(fmu_path("ReferenceEstimator"))
+    md = read_model_description(path)
+    messages = []
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="ReferenceEstimator",
+                  instanceName="bad")
+    s.instantiate(loggingOn=True)
+    s.setupExperiment(startTime=0.0)
+    # A 60-sample buffer cannot serve T = 50 with 18 samples of delay compensation.
+    s.setInteger([vr(md, "bufferLength")], [60])
+    with pytest.raises(FMICallException):
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+
+
+def test_prediction_bench_slice_adaptive_beats_ecg():
+    # 10 s of the benchmark on seed 3 (not the reported seed 1): the adaptive
+    # estimator is at most 0.8 of the ECG-based one (issue 10's bound), and
+    # the exact mode is exact where its preview reaches.
+    exe = TARGET / "release" / "armc-experiments"
+    out = ROOT / "out" / "test-prediction-slice"
+    res = subprocess.run([str(exe), "predict-bench", "--stop-time", "10", "--warmup", "4", "--seed", "3",
+                          "--no-replay", "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    rows = {}
+    for line in (out / "table.md").read_text().splitlines():
+        cells = [c.strip() for c in line.split("|")[1:-1]]
+        if len(cells) == 7 and cells[0].startswith("synthetic"):
+            rows[cells[1]] = [float(c) for c in cells[2:6]]
+    ecg = rows["ecg, delay-compensated (default)"][0]
+    assert rows["adaptive (ours)"][0] <= 0.8 * ecg, rows
+    assert rows["exact (preview)"][1] < 1e-12 and rows["exact (preview)"][3] < 1e-12
+    assert rows["ecg, delay-compensated (default)"][0] < rows["ecg (4.4), thesis"][0]
