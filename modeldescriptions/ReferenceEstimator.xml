@@ -5029,14 +5029,18 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 1248 -->
-    <ScalarVariable name="irregular" valueReference="0" causality="input" variability="discrete" description="EcgDetector irregular: while true the ecg mode holds its period and the adaptive mode does not learn">
-      <Boolean start="false"/>
+    <ScalarVariable name="templateInUse" valueReference="0" causality="output" variability="discrete" initial="calculated" description="adaptive mode: true while the estimate comes from the beat template, false while from the past cycle (the one with the smaller realised error over the last 0.25 s at output T/2)">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 1249 -->
-    <ScalarVariable name="delayCompensation" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Past-cycle modes: read the past cycle ahead by the noise filter's group delay at 2 Hz (ours; false gives the thesis's equations exactly)">
-      <Boolean start="true"/>
+    <ScalarVariable name="irregular" valueReference="1" causality="input" variability="discrete" description="EcgDetector irregular: while true the ecg mode holds its period and the adaptive mode does not learn">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 1250 -->
+    <ScalarVariable name="delayCompensation" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Past-cycle modes: read the past cycle ahead by the noise filter's group delay at 2 Hz (ours; false gives the thesis's equations exactly)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 1251 -->
     <ScalarVariable name="zeroPhaseFile" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Empty: online (causal) filters. Otherwise a CSV time,x,y,z (s, mm) filtered forward and backward (zero phase, NOT causal: the offline-filtered data set of Table 5.2), whose split replaces the online filters; absolute, or relative to the FMU resources or the working directory">
       <String start=""/>
     </ScalarVariable>
@@ -5659,6 +5663,7 @@
       <Unknown index="1220" dependencies=""/>
       <Unknown index="1221" dependencies=""/>
       <Unknown index="1247" dependencies=""/>
+      <Unknown index="1248" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="607" dependencies=""/>
@@ -6279,6 +6284,7 @@
       <Unknown index="1222"/>
       <Unknown index="1223"/>
       <Unknown index="1247" dependencies=""/>
+      <Unknown index="1248" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

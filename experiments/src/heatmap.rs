@@ -3,6 +3,15 @@
 use std::path::Path;
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// The axis value of a cell's centre.
+fn label(v: &SegmentValue<usize>, values: &[usize]) -> String {
+    match v {
+        SegmentValue::CenterOf(i) => values.get(*i).map_or(String::new(), |v| v.to_string()),
+        _ => String::new(),
+    }
+}
 
 /// Draws `z[i][j]` (rows: `ys`, columns: `xs`) with each cell's value written in it.
 pub fn draw(
@@ -29,15 +38,19 @@ pub fn draw(
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(55)
-        .build_cartesian_2d(0..xs.len(), 0..ys.len())
+        .build_cartesian_2d(
+            // A segmented range a..b has the segments a..=b: one per cell.
+            (0..xs.len().saturating_sub(1)).into_segmented(),
+            (0..ys.len().saturating_sub(1)).into_segmented(),
+        )
         .map_err(|x| e(&x))?;
     chart
         .configure_mesh()
         .disable_mesh()
         .x_desc("horizon T (samples ahead)")
         .y_desc("order p")
-        .x_label_formatter(&|i| xs.get(*i).map_or(String::new(), |v| v.to_string()))
-        .y_label_formatter(&|i| ys.get(*i).map_or(String::new(), |v| v.to_string()))
+        .x_label_formatter(&|v| label(v, xs))
+        .y_label_formatter(&|v| label(v, ys))
         .x_labels(xs.len() + 1)
         .y_labels(ys.len() + 1)
         .draw()
@@ -52,7 +65,10 @@ pub fn draw(
             };
             chart
                 .draw_series(std::iter::once(Rectangle::new(
-                    [(j, i), (j + 1, i + 1)],
+                    [
+                        (SegmentValue::Exact(j), SegmentValue::Exact(i)),
+                        (SegmentValue::Exact(j + 1), SegmentValue::Exact(i + 1)),
+                    ],
                     color.filled(),
                 )))
                 .map_err(|x| e(&x))?;
@@ -64,12 +80,30 @@ pub fn draw(
             chart
                 .draw_series(std::iter::once(Text::new(
                     text,
-                    (j, i + 1),
-                    ("sans-serif", 14),
+                    (SegmentValue::CenterOf(j), SegmentValue::CenterOf(i)),
+                    ("sans-serif", 14)
+                        .into_font()
+                        .into_text_style(&root)
+                        .pos(Pos::new(HPos::Center, VPos::Center)),
                 )))
                 .map_err(|x| e(&x))?;
         }
     }
     root.present().map_err(|x| e(&x))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn draws_a_png_with_a_missing_cell() {
+        let dir = std::env::temp_dir().join(format!("armc-heatmap-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let out = dir.join("h.png");
+        let z = vec![vec![1.0, 2.0, f64::NAN], vec![0.5, 1.5, 2.5]];
+        super::draw(&out, "test", &[2, 3], &[10, 20, 30], &z).unwrap();
+        let bytes = std::fs::read(&out).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG");
+        std::fs::remove_dir_all(&dir).ok();
+    }
 }

@@ -97,28 +97,34 @@ class Estimator:
         return self.s.getReal([vr(self.md, n) for n in names])
 
 
-def test_periodic_motion_is_predicted_exactly_by_the_past_cycle():
-    # A motion with period exactly 0.5 s (1000 samples): once the filters'
-    # transients have died out, the heartbeat component is periodic too and
-    # (4.3) gives its future exactly; estimate m is the heartbeat output
-    # m + 1 steps later.
-    e = Estimator({}, ints={"mode": 0, "horizon": 50}, bools={"delayCompensation": False})
-    x = lambda t: [2 * math.sin(4 * math.pi * t) + 0.5 * math.cos(8 * math.pi * t + 1), 0.0, 1.0]
-    est_names = [f"estimateX{m}" for m in range(51)]
-    estimates, heart = [], []
-    for k in range(24000):
-        e.step(x(k * 0.0005))
-        if k >= 23000:
-            estimates.append(e.get(est_names))
-        heart.append(e.get(["heartbeatX"])[0])
-    estimates = np.array(estimates)
-    heart = np.array(heart)
-    for row, k in enumerate(range(23000, 23900)):
-        want = heart[k + 1: k + 52]
-        # What is left is the 10th-order breathing filter's start-up transient
-        # (its poles lie within 3e-3 of the unit circle), not periodic and
-        # still 0.1 % of the 2 mm amplitude at 11.5 s.
-        assert np.max(np.abs(estimates[row] - want)) < 5e-3, k
+def test_past_cycle_estimate_equals_scipy_filters_and_eq_4_3():
+    # The FMU in fmpy against an independent computation: scipy.signal's
+    # Chebyshev II filters (sosfilt, started in steady state at the first
+    # sample as the FMU starts them) give the heartbeat component h, and
+    # (4.1)-(4.3) with N = 1000, T = 50, p = 6 give the estimates, estimate m
+    # being sample k + 1 + m after the step that took sample k.
+    n_period, t_h, p = 1000, 50, 6
+    e = Estimator({}, ints={"mode": 0, "horizon": t_h}, bools={"delayCompensation": False})
+    rng = np.random.default_rng(7)
+    ts = np.arange(3000) * 0.0005
+    x = 2 * np.sin(4 * np.pi * ts) + 0.5 * np.cos(8 * np.pi * ts + 1) + 0.1 * rng.standard_normal(len(ts))
+    names = [f"estimateX{m}" for m in range(t_h + 1)] + ["breathingX", "heartbeatX"]
+    got = []
+    for k in range(len(x)):
+        e.step([x[k], 0.0, 0.0])
+        got.append(e.get(names))
+    got = np.array(got)
+    s26 = signal.cheby2(2, 10, 26, fs=2000, output="sos")
+    s1 = signal.cheby2(10, 10, 1, fs=2000, output="sos")
+    y26, _ = signal.sosfilt(s26, x, zi=signal.sosfilt_zi(s26) * x[0])
+    b, _ = signal.sosfilt(s1, y26, zi=signal.sosfilt_zi(s1) * x[0])
+    h = y26 - b
+    np.testing.assert_allclose(got[:, -2], b, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(got[:, -1], h, rtol=0, atol=1e-9)
+    f = 1 - (np.arange(t_h + 1) / t_h) ** p
+    for k in range(1100, len(x)):
+        want = h[k + 1 - n_period: k + 2 + t_h - n_period] + f * (h[k] - h[k - n_period])
+        np.testing.assert_allclose(got[k, :t_h + 1], want, rtol=0, atol=1e-9, err_msg=str(k))
 
 
 def test_bad_parameters_are_refused_with_the_reason():

@@ -12,6 +12,8 @@ use armc_fmi2::{
     StateReader, StateWriter, StepError, Values,
 };
 
+use armc_fmi2::sampling::samples_in_step;
+
 use crate::cycle::CycleSettings;
 use crate::detector::{DetectorSettings, EcgDetector, PeriodBounds};
 use crate::qrs::Settings;
@@ -21,9 +23,6 @@ use crate::waves::{Kind, WaveSettings};
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
 const KINDS: [Kind; 3] = [Kind::Qrs, Kind::T, Kind::P];
-/// A step holds its input over at most this many samples (an hour at 2 kHz
-/// is 7.2 M): longer steps are refused rather than computed for minutes.
-const MAX_SAMPLES_PER_STEP: f64 = 1e7;
 const PEAK_TIMES: [RealRef; 3] = [vr::RPEAKTIME, vr::TPEAKTIME, vr::PPEAKTIME];
 const DECISION_TIMES: [RealRef; 3] = [vr::RDECISIONTIME, vr::TDECISIONTIME, vr::PDECISIONTIME];
 const PERIODS: [RealRef; 3] = [vr::RRPERIOD, vr::TTPERIOD, vr::PPPERIOD];
@@ -122,26 +121,11 @@ impl Model for EcgDetectorFmu {
             .detector
             .as_mut()
             .ok_or_else(|| StepError::Failed("the detector was never initialised".into()))?;
+        // The layer refuses non-finite values when they are set.
         let x = v[vr::ECG];
-        if !x.is_finite() {
-            return Err(StepError::Rejected(format!(
-                "input ecg (value reference {}) is {x} at t = {t} s",
-                vr::ECG.0
-            )));
-        }
-        // The samples n with t0 + n / fs < t + h (the tolerance absorbs t = n·h rounding).
-        let end = (t + h - self.start_time) * d.fs() - 1e-6;
-        if end - d.samples() as f64 > MAX_SAMPLES_PER_STEP {
-            return Err(StepError::Rejected(format!(
-                "a step of {h} s at t = {t} s would take {:.0} input samples at {} Hz; \
-                 the input is held over a step, so take steps of at most {} s",
-                end - d.samples() as f64,
-                d.fs(),
-                MAX_SAMPLES_PER_STEP / d.fs()
-            )));
-        }
+        let n = samples_in_step(t, h, self.start_time, d.fs(), d.samples())?;
         self.pulses = [false; 3];
-        while (d.samples() as f64) < end {
+        for _ in 0..n {
             for w in d.push(x) {
                 let i = KINDS.iter().position(|k| *k == w.kind).unwrap_or(0);
                 self.pulses[i] = true;

@@ -295,16 +295,37 @@ impl AxisModel {
         self.theta[1] += a * mean;
     }
 
-    /// The predictions of samples k + 1 + m, m = 0..T (k the last sample
-    /// taken), into `out`, with the weights `f` of (4.2).
+    /// The prediction of sample k + 1 + m (k the last sample taken) with
+    /// the weight `f_m` = f[m] of (4.2).
+    #[inline]
+    pub fn estimate(&self, al: &Alignment, f_m: f64, m: usize, fs: f64) -> f64 {
+        let k = self.x.pushed() as i64 - 1;
+        let st = self.template[al.tau(k + 1 + m as i64, self.template.len())];
+        self.model(st, m, f_m, fs)
+    }
+
+    /// a · s + c + ċ (m + 1) Δ + f[m] ē: the estimate m + 1 samples ahead
+    /// where the template reads `st`.
+    #[inline]
+    fn model(&self, st: f64, m: usize, f_m: f64, fs: f64) -> f64 {
+        let [a, c, cd] = self.theta;
+        a * st + c + cd * (m + 1) as f64 / fs + f_m * self.e_fast
+    }
+
+    /// The predictions of samples k + 1 + m, m = 0..T, into `out`, with the
+    /// weights `f` of (4.2).
     pub fn predict(&self, al: &Alignment, f: &[f64], fs: f64, out: &mut [f64]) {
         let k = self.x.pushed() as i64 - 1;
-        let [a, c, cd] = self.theta;
         let len = self.template.len();
+        let rr = al.rr.max(1);
+        // τ of sample k + 1 + m, stepped and wrapped as m grows (as Alignment::tau).
+        let mut tau = ((k + 1 - al.r_last.unwrap_or(0)).max(0) % rr as i64) as usize;
         for (m, (o, f)) in out.iter_mut().zip(f).enumerate() {
-            let j = (m + 1) as f64;
-            let st = self.template[al.tau(k + 1 + m as i64, len)];
-            *o = a * st + c + cd * j / fs + f * self.e_fast;
+            *o = self.model(self.template[tau.min(len - 1)], m, *f, fs);
+            tau += 1;
+            if tau >= rr {
+                tau -= rr;
+            }
         }
     }
 
@@ -394,6 +415,41 @@ mod tests {
                     "n = {n}, m = {j}: {o} against {want}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_horizon_equals_the_estimates_one_by_one() {
+        let s = AdaptiveSettings::default();
+        let mut m = AxisModel::new(1300, 2000);
+        let n = 900i64;
+        let mut al = Alignment {
+            r_last: None,
+            rr: n as usize,
+        };
+        for k in 0..(5 * n) {
+            if k >= 300 && (k - 300) % n == 0 {
+                let r = k - 300;
+                if let Some(prev) = al.r_last {
+                    m.complete_beat(
+                        prev,
+                        r,
+                        &Alignment {
+                            r_last: Some(r),
+                            rr: n as usize,
+                        },
+                        &s,
+                    );
+                }
+                al.r_last = Some(r);
+            }
+            m.push(beat(k, n) + 0.01 * (k as f64).sin(), &al, &s, 2000.0);
+        }
+        let f = crate::past_cycle::correction_weights(200, 6.0);
+        let mut out = vec![0.0; 201];
+        m.predict(&al, &f, 2000.0, &mut out);
+        for (j, o) in out.iter().enumerate() {
+            assert_eq!(*o, m.estimate(&al, f[j], j, 2000.0), "m = {j}");
         }
     }
 

@@ -13,6 +13,7 @@ use crate::complementary::{Complementary, FilterSettings, Split};
 use crate::history::History;
 use crate::past_cycle;
 use crate::period::{Bounds, PeriodTracker, Rhythm};
+use crate::selector::Selector;
 use crate::zero_phase::ZeroPhase;
 
 /// The largest horizon T (samples).
@@ -130,6 +131,9 @@ pub struct Estimator {
     err_ms: f64,
     ecg_confidence: f64,
     zero_phase: Option<ZeroPhase>,
+    /// Adaptive mode: template or past cycle, by realised error.
+    selector: Selector,
+    filter_delays: (f64, f64),
 }
 
 impl Estimator {
@@ -162,8 +166,12 @@ impl Estimator {
         }
         s.adaptive.check()?;
         let pair = Complementary::new(&s.filters)?;
+        let filter_delays = (
+            pair.noise_delay(2.0, s.fs),
+            pair.breathing_delay(0.37, s.fs),
+        );
         let delay = if s.delay_compensation && zero_phase.is_none() {
-            (pair.noise_delay(2.0, s.fs) * s.fs).round().max(0.0) as usize
+            (filter_delays.0 * s.fs).round().max(0.0) as usize
         } else {
             0
         };
@@ -196,6 +204,8 @@ impl Estimator {
             err_ms: 0.0,
             ecg_confidence: 1.0,
             zero_phase,
+            selector: Selector::new(s.horizon.div_ceil(2), s.fs),
+            filter_delays,
             s,
         })
     }
@@ -215,10 +225,10 @@ impl Estimator {
         self.delay
     }
 
-    /// The noise filter's and the breathing filter's group delays at `f` Hz (s).
-    pub fn filter_delays(&self, f: f64) -> (f64, f64) {
-        let c = &self.axes[0].filters;
-        (c.noise_delay(f, self.s.fs), c.breathing_delay(f, self.s.fs))
+    /// The group delays (s) of the noise filter at the heartbeat's 2 Hz and
+    /// of the breathing filter at the breathing's 0.37 Hz (section 2.2).
+    pub fn filter_delays(&self) -> (f64, f64) {
+        self.filter_delays
     }
 
     /// The period N in use (samples): the past-cycle modes' period, or the
@@ -226,9 +236,17 @@ impl Estimator {
     pub fn period(&self) -> usize {
         match self.s.mode {
             Mode::Constant | Mode::Ecg | Mode::Exact => self.period.period(),
-            Mode::Adaptive if self.axes[0].adaptive.ready() => self.align.rr,
+            Mode::Adaptive if self.template_in_use() => self.align.rr,
             Mode::Adaptive => self.period.period(),
         }
+    }
+
+    /// Whether the adaptive mode's estimate comes from its beat template
+    /// (rather than from the past cycle, see [`crate::selector`]).
+    pub fn template_in_use(&self) -> bool {
+        self.s.mode == Mode::Adaptive
+            && self.axes[0].adaptive.ready()
+            && self.selector.template_wins()
     }
 
     /// The latest split of each axis.
@@ -262,7 +280,9 @@ impl Estimator {
         self.ecg_confidence = ecg.confidence.clamp(0.0, 1.0);
         if self.s.mode == Mode::Adaptive {
             self.take_r_peak(k, ecg);
+            self.selector.score(k, position);
         }
+        let adaptive = self.s.mode == Mode::Adaptive;
         let zp = self.zero_phase.as_ref().map(|z| z.at(k as f64 / fs));
         let mut err = 0.0;
         for (i, ax) in self.axes.iter_mut().enumerate() {
@@ -276,13 +296,30 @@ impl Estimator {
             }
             ax.last = split;
             ax.h.push(split.heartbeat);
-            ax.adaptive
-                .push(position[i], &self.align, &self.s.adaptive, fs);
+            if adaptive {
+                ax.adaptive
+                    .push(position[i], &self.align, &self.s.adaptive, fs);
+            }
         }
         // About one heart period of averaging.
         let w = 1.0 / (self.s.constant_period * fs);
         if self.axes[0].predicted_next.is_finite() {
             self.err_ms += w * (err - self.err_ms);
+        }
+        if adaptive {
+            let m = self.selector.m();
+            let (f_m, n) = (self.f[m], self.period.period());
+            let predictions = [0, 1, 2].map(|i| {
+                let ax = &self.axes[i];
+                let template = if ax.adaptive.ready() {
+                    ax.adaptive.estimate(&self.align, f_m, m, fs)
+                } else {
+                    f64::NAN
+                };
+                let past = past_cycle::estimate(&ax.h, n, self.delay, f_m, m) + ax.last.breathing;
+                [template, past]
+            });
+            self.selector.record(predictions);
         }
         if self.s.mode != Mode::Exact {
             for i in 0..3 {
@@ -341,7 +378,7 @@ impl Estimator {
                     *o = preview.map_or(ax.last.heartbeat, |p| p(m + 1) - b);
                 }
             }
-            Mode::Adaptive if ax.adaptive.ready() => {
+            Mode::Adaptive if self.template_in_use() => {
                 ax.adaptive.predict(&self.align, f, self.s.fs, out);
                 let b = ax.last.breathing;
                 out.iter_mut().for_each(|o| *o -= b);
@@ -373,6 +410,7 @@ impl Estimator {
             }
             ax.adaptive.save(w);
         }
+        self.selector.save(w);
     }
 
     /// Reads what [`Estimator::save`] wrote into an estimator of the same settings.
@@ -404,6 +442,7 @@ impl Estimator {
             ax.predicted_next = r.f64("one-step prediction")?;
             ax.adaptive.load(r)?;
         }
+        self.selector.load(r)?;
         Ok(())
     }
 }

@@ -10,6 +10,7 @@
 //! yet taken plus m samples, which is the output time plus m / sampleRate
 //! whenever the steps are whole samples.
 
+use armc_fmi2::sampling::samples_in_step;
 use armc_fmi2::{
     Environment, Model, ModelDescription, Phase, RealRef, StateError, StateReader, StateWriter,
     StepError, Values,
@@ -24,8 +25,6 @@ use crate::zero_phase::ZeroPhase;
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
-/// A step takes at most this many samples (an hour at 2 kHz is 7.2 M).
-const MAX_SAMPLES_PER_STEP: f64 = 1e7;
 const POSITION: [RealRef; 3] = [vr::POSITIONX, vr::POSITIONY, vr::POSITIONZ];
 /// The first preview input and the first estimate output of each axis; the
 /// 200 (201) of an axis are consecutive.
@@ -45,7 +44,7 @@ pub struct ReferenceEstimatorFmu {
     start_time: f64,
 }
 
-fn positive_int(v: &Values, r: armc_fmi2::IntegerRef, name: &str) -> Result<usize, String> {
+fn non_negative(v: &Values, r: armc_fmi2::IntegerRef, name: &str) -> Result<usize, String> {
     usize::try_from(v[r]).map_err(|_| format!("{name} = {} must not be negative", v[r]))
 }
 
@@ -61,22 +60,22 @@ fn settings(v: &Values) -> Result<Settings, String> {
     Ok(Settings {
         mode,
         fs,
-        horizon: positive_int(v, vr::HORIZON, "horizon")?,
+        horizon: non_negative(v, vr::HORIZON, "horizon")?,
         order: v[vr::CORRECTIONORDER],
-        buffer: positive_int(v, vr::BUFFERLENGTH, "bufferLength")?,
+        buffer: non_negative(v, vr::BUFFERLENGTH, "bufferLength")?,
         constant_period: v[vr::CONSTANTPERIOD],
         period_min: v[vr::PERIODMIN],
         period_max: v[vr::PERIODMAX],
         delay_compensation: v[vr::DELAYCOMPENSATION],
         filters: FilterSettings {
             noise: Cheby2 {
-                order: positive_int(v, vr::NOISEORDER, "noiseOrder")?,
+                order: non_negative(v, vr::NOISEORDER, "noiseOrder")?,
                 attenuation_db: v[vr::NOISEATTENUATION],
                 edge_hz: v[vr::NOISEEDGE],
                 fs,
             },
             breathing: Cheby2 {
-                order: positive_int(v, vr::BREATHINGORDER, "breathingOrder")?,
+                order: non_negative(v, vr::BREATHINGORDER, "breathingOrder")?,
                 attenuation_db: v[vr::BREATHINGATTENUATION],
                 edge_hz: v[vr::BREATHINGEDGE],
                 fs,
@@ -137,7 +136,8 @@ impl Model for ReferenceEstimatorFmu {
         let t = e.settings().horizon;
         let mut out = [0.0; MAX_HORIZON + 1];
         for i in 0..3 {
-            let preview = |j: usize| v[RealRef(PREVIEW[i].0 + (j.min(PREVIEW_LENGTH) - 1) as u32)];
+            let preview =
+                |j: usize| v[RealRef(PREVIEW[i].0 + (j.clamp(1, PREVIEW_LENGTH) - 1) as u32)];
             e.predict_axis(i, Some(&preview), &mut out[..=t]);
             for (m, o) in out.iter().enumerate() {
                 v[RealRef(ESTIMATE[i].0 + m as u32)] = if m <= t { *o } else { 0.0 };
@@ -152,8 +152,8 @@ impl Model for ReferenceEstimatorFmu {
         v[vr::PERIODSAMPLES] = i32::try_from(n).unwrap_or(i32::MAX);
         v[vr::CONFIDENCE] = e.confidence();
         v[vr::PREDICTIONERROR] = e.prediction_error();
-        let (noise, _) = e.filter_delays(2.0);
-        let (_, breathing) = e.filter_delays(0.37);
+        v[vr::TEMPLATEINUSE] = e.template_in_use();
+        let (noise, breathing) = e.filter_delays();
         v[vr::NOISEFILTERDELAY] = noise;
         v[vr::BREATHINGFILTERDELAY] = breathing;
     }
@@ -164,28 +164,8 @@ impl Model for ReferenceEstimatorFmu {
             .estimator
             .as_mut()
             .ok_or_else(|| StepError::Failed("the estimator was never initialised".into()))?;
+        // The layer refuses non-finite values when they are set.
         let position = POSITION.map(|r| v[r]);
-        for (i, x) in position.iter().enumerate() {
-            if !x.is_finite() {
-                return Err(StepError::Rejected(format!(
-                    "input {} (value reference {}) is {x} at t = {t} s",
-                    ["positionX", "positionY", "positionZ"][i],
-                    POSITION[i].0
-                )));
-            }
-        }
-        for (name, r) in [
-            ("heartPeriod", vr::HEARTPERIOD),
-            ("rPeakTime", vr::RPEAKTIME),
-            ("ecgConfidence", vr::ECGCONFIDENCE),
-        ] {
-            if !v[r].is_finite() {
-                return Err(StepError::Rejected(format!(
-                    "input {name} (value reference {}) is {} at t = {t} s",
-                    r.0, v[r]
-                )));
-            }
-        }
         let fs = e.settings().fs;
         let ecg = EcgInputs {
             rhythm: Rhythm {
@@ -200,17 +180,7 @@ impl Model for ReferenceEstimatorFmu {
                 -1.0
             },
         };
-        // The samples n with t0 + n / fs < t + h (the tolerance absorbs t = n·h rounding).
-        let end = (t + h - t0) * fs - 1e-6;
-        if end - e.samples() as f64 > MAX_SAMPLES_PER_STEP {
-            return Err(StepError::Rejected(format!(
-                "a step of {h} s at t = {t} s would take {:.0} input samples at {fs} Hz; \
-                 the inputs are held over a step, so take steps of at most {} s",
-                end - e.samples() as f64,
-                MAX_SAMPLES_PER_STEP / fs
-            )));
-        }
-        while (e.samples() as f64) < end {
+        for _ in 0..samples_in_step(t, h, t0, fs, e.samples())? {
             e.push(position, &ecg);
         }
         self.calculate_values(v);

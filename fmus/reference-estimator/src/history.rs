@@ -65,6 +65,25 @@ impl History {
         self.values[(i % n) as usize]
     }
 
+    /// `out[i] = at_clamped(start + i)`, copied in at most two runs when the
+    /// whole range is kept.
+    pub fn copy_clamped(&self, start: i64, out: &mut [f64]) {
+        let n = self.values.len() as i64;
+        let newest = self.len as i64 - 1;
+        let end = start + out.len() as i64 - 1;
+        if newest < 0 || start < (newest - n + 1).max(0) || end > newest {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = self.at_clamped(start + i as i64);
+            }
+            return;
+        }
+        let first = (start % n) as usize;
+        let run = out.len().min(self.values.len() - first);
+        out[..run].copy_from_slice(&self.values[first..first + run]);
+        let rest = out.len() - run;
+        out[run..].copy_from_slice(&self.values[..rest]);
+    }
+
     /// Writes the state.
     pub fn save(&self, w: &mut StateWriter) {
         w.put_u64(self.len);
@@ -73,7 +92,14 @@ impl History {
 
     /// Reads what [`History::save`] wrote, into a history of the same capacity.
     pub fn load(&mut self, r: &mut StateReader<'_>, what: &str) -> Result<(), StateError> {
-        self.len = r.u64(what)?;
+        let len = r.u64(what)?;
+        // 2^53 samples are 142 000 years at 2 kHz: more is a forged state.
+        if len > 1 << 53 {
+            return Err(StateError(format!(
+                "{what}: {len} samples is not a sample count"
+            )));
+        }
+        self.len = len;
         self.values = r.f64s_exact(self.values.len(), what)?;
         Ok(())
     }
@@ -96,6 +122,22 @@ mod tests {
         assert_eq!(h.at(5), None);
         assert_eq!(h.at_clamped(-10), 2.0);
         assert_eq!(h.at_clamped(10), 4.0);
+    }
+
+    #[test]
+    fn ranges_are_copied_as_read_one_by_one() {
+        let mut h = History::new(7);
+        for x in 0..19 {
+            h.push(x as f64);
+            for start in -3..22 {
+                for len in 0..9 {
+                    let mut a = vec![0.0; len];
+                    h.copy_clamped(start, &mut a);
+                    let b: Vec<f64> = (0..len).map(|i| h.at_clamped(start + i as i64)).collect();
+                    assert_eq!(a, b, "{x} {start} {len}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -16,6 +16,7 @@ pub mod fmu;
 pub mod history;
 pub mod past_cycle;
 pub mod period;
+pub mod selector;
 pub mod zero_phase;
 
 pub use estimator::{EcgInputs, Estimator, Mode, Settings};

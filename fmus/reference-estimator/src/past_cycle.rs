@@ -32,19 +32,29 @@ pub fn correction_weights(horizon: usize, order: f64) -> Vec<f64> {
         .collect()
 }
 
+/// y_err[k] = y[k] − y[k − N]   (4.1), k the last sample taken.
+fn offset(y: &History, n: usize) -> f64 {
+    let k = y.pushed() as i64 - 1;
+    y.at_clamped(k) - y.at_clamped(k - n as i64)
+}
+
+/// The estimate of sample k + 1 + m alone, with the weight `f_m` = f[m].
+pub fn estimate(y: &History, n: usize, d: usize, f_m: f64, m: usize) -> f64 {
+    let k = y.pushed() as i64 - 1;
+    y.at_clamped(k + 1 + m as i64 - n as i64 + d as i64) + f_m * offset(y, n)
+}
+
 /// Writes the estimates of samples k + 1 .. k + 1 + T into `out` (length
 /// T + 1, weights `f` of the same length) from the history `y`, period `n`
 /// and delay compensation `d` samples; needs n ≥ T + 1 + d (the caller's
 /// period bounds guarantee it).
 pub fn predict(y: &History, n: usize, d: usize, f: &[f64], out: &mut [f64]) {
     let k = y.pushed() as i64 - 1;
-    let n = n as i64;
-    // y_err[k] = y[k] − y[k − N]   (4.1)
-    let y_err = y.at_clamped(k) - y.at_clamped(k - n);
-    let base = k + 1 - n + d as i64;
-    for (m, (o, f)) in out.iter_mut().zip(f).enumerate() {
-        // y_est[k + 1 + m] = y[k + 1 + m − N + D] + f[m] y_err[k]   (4.3)
-        *o = y.at_clamped(base + m as i64) + f * y_err;
+    let y_err = offset(y, n);
+    // y_est[k + 1 + m] = y[k + 1 + m − N + D] + f[m] y_err[k]   (4.3)
+    y.copy_clamped(k + 1 - n as i64 + d as i64, out);
+    for (o, f) in out.iter_mut().zip(f) {
+        *o += f * y_err;
     }
 }
 
