@@ -4,22 +4,14 @@
 //! original run; corrupted bytes are refused with the reason.
 
 use armc_fmi2::Instance;
-use armc_fmi2::logging::{Logger, REQUIRED_CATEGORIES};
 use armc_fmi2::state_machine::Function;
-use ecg_detector::fmu::{EcgDetectorFmu, MODEL_DESCRIPTION, vr};
+use ecg_detector::fmu::{EcgDetectorFmu, vr};
 use ecg_detector::test_signal::beat_train;
 
 const FS: f64 = 360.0;
 
 fn instance(name: &str) -> Instance<EcgDetectorFmu> {
-    let logger = Logger::new(
-        None,
-        std::ptr::null_mut(),
-        name,
-        &REQUIRED_CATEGORIES,
-        false,
-    );
-    Instance::new(name, MODEL_DESCRIPTION.guid, None, logger).unwrap()
+    Instance::standalone(name).unwrap()
 }
 
 /// The outputs after each step k0..k1, as bits.

@@ -80,6 +80,19 @@ fn time_matches(a: f64, b: f64) -> bool {
 }
 
 impl<M: Model> Instance<M> {
+    /// An instance for a Rust host (tests, tools): the model's own GUID, no
+    /// resources, and a logger without an importer callback.
+    pub fn standalone(instance_name: &str) -> Result<Instance<M>, String> {
+        let logger = Logger::new(
+            None,
+            std::ptr::null_mut(),
+            instance_name,
+            &crate::logging::REQUIRED_CATEGORIES,
+            false,
+        );
+        Instance::new(instance_name, M::description().guid, None, logger)
+    }
+
     /// `fmi2Instantiate` for Co-Simulation, after the type check: checks the GUID
     /// and the name, copies the name and the resource location.
     pub fn new(

@@ -4,8 +4,7 @@
 use std::path::PathBuf;
 
 use armc_fmi2::Instance;
-use armc_fmi2::logging::{Logger, REQUIRED_CATEGORIES};
-use heart_motion::fmu::{HeartMotion, MODEL_DESCRIPTION, vr};
+use heart_motion::fmu::{HeartMotion, vr};
 use heart_motion::generator::{Config, Generator, Sample};
 use heart_motion::interpolate::Interpolation;
 
@@ -228,14 +227,7 @@ fn mitdb_119_replay() {
 }
 
 fn instance() -> Instance<HeartMotion> {
-    let logger = Logger::new(
-        None,
-        std::ptr::null_mut(),
-        "hm",
-        &REQUIRED_CATEGORIES,
-        false,
-    );
-    Instance::new("hm", MODEL_DESCRIPTION.guid, None, logger).unwrap()
+    Instance::standalone("hm").unwrap()
 }
 
 fn outputs(inst: &mut Instance<HeartMotion>) -> Vec<u64> {

@@ -374,6 +374,22 @@ mod tests {
         3.0 * (-d * d / (2.0 * 0.05 * 0.05)).exp() - 0.4
     }
 
+    /// R peaks at multiples of `n`, each decided 300 samples later: at
+    /// sample `k` a decision completes the last beat and re-anchors.
+    fn decide_r_peak(m: &mut AxisModel, al: &mut Alignment, k: i64, n: i64, s: &AdaptiveSettings) {
+        if k >= 300 && (k - 300) % n == 0 {
+            let r = k - 300;
+            if let Some(prev) = al.r_last {
+                let now = Alignment {
+                    r_last: Some(r),
+                    rr: n as usize,
+                };
+                m.complete_beat(prev, r, &now, s);
+            }
+            al.r_last = Some(r);
+        }
+    }
+
     #[test]
     fn periodic_signal_is_predicted_exactly_once_the_template_exists() {
         // Strictly periodic, R peaks every n samples, decided 300 samples
@@ -391,17 +407,7 @@ mod tests {
                 rr: n as usize,
             };
             for k in 0..(8 * n) {
-                if k >= 300 && (k - 300) % n == 0 {
-                    let r = k - 300;
-                    if let Some(prev) = al.r_last {
-                        let now = Alignment {
-                            r_last: Some(r),
-                            rr: n as usize,
-                        };
-                        m.complete_beat(prev, r, &now, &s);
-                    }
-                    al.r_last = Some(r);
-                }
+                decide_r_peak(&mut m, &mut al, k, n, &s);
                 m.push(beat(k, n), &al, &s, fs);
             }
             let f = crate::past_cycle::correction_weights(50, 6.0);
@@ -428,21 +434,7 @@ mod tests {
             rr: n as usize,
         };
         for k in 0..(5 * n) {
-            if k >= 300 && (k - 300) % n == 0 {
-                let r = k - 300;
-                if let Some(prev) = al.r_last {
-                    m.complete_beat(
-                        prev,
-                        r,
-                        &Alignment {
-                            r_last: Some(r),
-                            rr: n as usize,
-                        },
-                        &s,
-                    );
-                }
-                al.r_last = Some(r);
-            }
+            decide_r_peak(&mut m, &mut al, k, n, &s);
             m.push(beat(k, n) + 0.01 * (k as f64).sin(), &al, &s, 2000.0);
         }
         let f = crate::past_cycle::correction_weights(200, 6.0);
@@ -465,21 +457,7 @@ mod tests {
         };
         let spike = 6 * n + 500;
         for k in 0..(9 * n) {
-            if k >= 300 && (k - 300) % n == 0 {
-                let r = k - 300;
-                if let Some(prev) = al.r_last {
-                    m.complete_beat(
-                        prev,
-                        r,
-                        &Alignment {
-                            r_last: Some(r),
-                            rr: n as usize,
-                        },
-                        &s,
-                    );
-                }
-                al.r_last = Some(r);
-            }
+            decide_r_peak(&mut m, &mut al, k, n, &s);
             let x = beat(k, n) + if k == spike { 5.0 } else { 0.0 };
             m.push(x, &al, &s, fs);
             if k == spike {

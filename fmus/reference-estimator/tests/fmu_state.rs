@@ -4,22 +4,14 @@
 //! any size a master sends are taken.
 
 use armc_fmi2::Instance;
-use armc_fmi2::logging::{Logger, REQUIRED_CATEGORIES};
 use armc_fmi2::state_machine::Function;
-use reference_estimator::fmu::{MODEL_DESCRIPTION, ReferenceEstimatorFmu, vr};
+use reference_estimator::fmu::{ReferenceEstimatorFmu, vr};
 
 const FS: f64 = 2000.0;
 const H: f64 = 1.0 / FS;
 
 fn instance(name: &str, mode: i32) -> Instance<ReferenceEstimatorFmu> {
-    let logger = Logger::new(
-        None,
-        std::ptr::null_mut(),
-        name,
-        &REQUIRED_CATEGORIES,
-        false,
-    );
-    let mut i = Instance::new(name, MODEL_DESCRIPTION.guid, None, logger).unwrap();
+    let mut i = Instance::<ReferenceEstimatorFmu>::standalone(name).unwrap();
     i.setup_experiment(0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
     i.set_integer(&[vr::MODE.0], &[mode]).unwrap();
