@@ -12,5 +12,7 @@
 //! tests that compare them with scipy.
 
 pub mod lyapunov;
+pub mod observer;
 pub mod reduction;
+pub mod rhmpc;
 pub mod state_space;

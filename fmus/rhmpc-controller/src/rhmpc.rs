@@ -1,0 +1,377 @@
+//! The receding-horizon model predictive controller of sections 4.5-4.6,
+//! for one axis (single input, single output).
+//!
+//! For the model x[k+1] = Φ x[k] + Γ u[k], y = H x (4.4)-(4.5) and the
+//! reference y_est[k..k+T], it minimises
+//!
+//! ```text
+//! J = Σ_{j=0}^{T} (x[j] − x_est[j])ᵀ Q (x[j] − x_est[j]) + Σ_{j=0}^{T−1} R u[j]²     (4.6)
+//! x_est = L y_est,  L = Hᵀ (H Hᵀ)⁻¹,  H̲ = I − L H                                   (4.7), (4.14)
+//! Q = H̲ᵀ Q1 H̲ + Hᵀ Q2 H                                                            (4.12)
+//! ```
+//!
+//! by the backward recursions, offline
+//!
+//! ```text
+//! S[T] = Q
+//! K[k] = −(Γᵀ S[k+1] Γ + R)⁻¹ Γᵀ S[k+1] Φ                                           (4.56)
+//! S[k] = Φᵀ (S[k+1] − S[k+1] Γ (Γᵀ S[k+1] Γ + R)⁻¹ Γᵀ S[k+1]) Φ + Q                (4.54)
+//! ```
+//!
+//! and online, every step,
+//!
+//! ```text
+//! M[k] = (Φᵀ + Kᵀ[k] Γᵀ) M[k+1] − Q L y_est[k]                                       (4.55)
+//! u_fb = −(Γᵀ S[1] Γ + R)⁻¹ Γᵀ S[1] Φ x = K[0] x                                     (4.57)
+//! u_ff = −(Γᵀ S[1] Γ + R)⁻¹ Γᵀ M[1]                                                  (4.58)
+//! u = u_fb + u_ff                                                                     (4.59)
+//! ```
+//!
+//! The terminal condition: S[T] = Q is the terminal cost
+//! (x[T] − x_est[T])ᵀ Q (x[T] − x_est[T]), whose linear term is
+//! M[T] = −Q L y_est[T] ([`Terminal::Consistent`], the default). The thesis
+//! sets M[T] = 0 ([`Terminal::Thesis`]), which is the terminal cost
+//! x[T]ᵀ Q x[T]: tracking zero at the horizon's end.
+//!
+//! The online part costs T − 1 products of an n × n matrix with a vector:
+//! O(T n²) per step.
+
+use nalgebra::{DMatrix, DVector, RowDVector};
+
+use crate::state_space::Discrete;
+
+/// The terminal condition of the feedforward recursion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Terminal {
+    /// M[T] = −Q L y_est[T], consistent with S[T] = Q.
+    Consistent,
+    /// M[T] = 0, as in the thesis (section 4.6).
+    Thesis,
+}
+
+/// The weights of Table 5.1 for one axis: Q1 = q1 · I, Q2, R.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Weights {
+    /// Q1 = q1 · I (5e-16 in Table 5.1).
+    pub q1: f64,
+    /// Q2 (50, 30, 30 for axes 1, 2, 3).
+    pub q2: f64,
+    /// R (0.003, 0.05, 0.05).
+    pub r: f64,
+}
+
+impl Weights {
+    /// Table 5.1's weights for axis `axis` (0, 1 or 2).
+    pub fn table_5_1(axis: usize) -> Weights {
+        let (q2, r) = [(50.0, 0.003), (30.0, 0.05), (30.0, 0.05)][axis.min(2)];
+        Weights { q1: 5e-16, q2, r }
+    }
+}
+
+/// The controller of one axis with its offline gains.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rhmpc {
+    horizon: usize,
+    terminal: Terminal,
+    /// Q L (n).
+    ql: DVector<f64>,
+    /// K[0] (1 × n): the feedback gain (4.57).
+    k0: RowDVector<f64>,
+    /// (Γᵀ S[1] Γ + R)⁻¹ Γᵀ (1 × n): turns M[1] into −u_ff (4.58).
+    g0: RowDVector<f64>,
+    /// Φᵀ + Kᵀ[k] Γᵀ for k = 1 .. T − 1 (4.55).
+    transition: Vec<DMatrix<f64>>,
+    /// Q, S[k] for k = 0..T (for checks and documentation).
+    q: DMatrix<f64>,
+    s: Vec<DMatrix<f64>>,
+}
+
+/// The feedforward recursion's working vectors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scratch {
+    m: DVector<f64>,
+    next: DVector<f64>,
+}
+
+/// The two parts of the control.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Control {
+    /// u_fb (4.57).
+    pub feedback: f64,
+    /// u_ff (4.58).
+    pub feedforward: f64,
+}
+
+impl Control {
+    /// u = u_fb + u_ff (4.59).
+    pub fn total(&self) -> f64 {
+        self.feedback + self.feedforward
+    }
+}
+
+impl Rhmpc {
+    /// The offline part (steps 1-4 of chapter 5's computation scheme) for
+    /// the model `m` (its C is H), horizon `t` ≥ 1 and weights `w`.
+    pub fn new(m: &Discrete, t: usize, w: Weights, terminal: Terminal) -> Result<Rhmpc, String> {
+        let n = m.phi.nrows();
+        if t == 0 {
+            return Err("the horizon T must be at least 1 sample".into());
+        }
+        if !(w.q1 >= 0.0 && w.q2 >= 0.0 && w.r > 0.0) {
+            return Err(format!(
+                "weights Q1 = {}·I, Q2 = {}, R = {}: Q1 and Q2 must not be negative and R must be positive",
+                w.q1, w.q2, w.r
+            ));
+        }
+        let h = &m.c;
+        let hh = (h * h.transpose())[(0, 0)];
+        if hh <= 0.0 {
+            return Err("the output row H is zero".into());
+        }
+        // L = Hᵀ (H Hᵀ)⁻¹, H̲ = I − L H   (4.14)
+        let l = h.transpose() / hh;
+        let h_bar = DMatrix::identity(n, n) - &l * h;
+        // Q = H̲ᵀ Q1 H̲ + Hᵀ Q2 H   (4.12)
+        let q = h_bar.transpose() * &h_bar * w.q1 + h.transpose() * h * w.q2;
+        let (phi, gamma) = (&m.phi, &m.gamma);
+        let mut s = vec![DMatrix::zeros(n, n); t + 1];
+        s[t] = q.clone();
+        let mut gains: Vec<(RowDVector<f64>, RowDVector<f64>)> = vec![Default::default(); t];
+        for k in (0..t).rev() {
+            let sn = &s[k + 1];
+            let sg = sn * gamma;
+            let denom = (gamma.transpose() * &sg)[(0, 0)] + w.r;
+            // K[k] = −(Γᵀ S Γ + R)⁻¹ Γᵀ S Φ   (4.56)
+            let kk = -(sg.transpose() * phi) / denom;
+            // S[k] = Φᵀ S Φ + Φᵀ S Γ K[k] + Q   (4.54)
+            let next = phi.transpose() * sn * phi + phi.transpose() * &sg * &kk + &q;
+            s[k] = (&next + next.transpose()) * 0.5;
+            gains[k] = (kk, gamma.transpose() / denom);
+        }
+        let transition = (1..t)
+            .map(|k| phi.transpose() + gains[k].0.transpose() * gamma.transpose())
+            .collect();
+        let (k0, g0) = gains.swap_remove(0);
+        Ok(Rhmpc {
+            horizon: t,
+            terminal,
+            ql: &q * l,
+            k0,
+            g0,
+            transition,
+            q,
+            s,
+        })
+    }
+
+    /// The horizon T.
+    pub fn horizon(&self) -> usize {
+        self.horizon
+    }
+
+    /// Q (4.12).
+    pub fn q(&self) -> &DMatrix<f64> {
+        &self.q
+    }
+
+    /// S[k], k = 0..T.
+    pub fn s(&self, k: usize) -> &DMatrix<f64> {
+        &self.s[k]
+    }
+
+    /// The feedback gain K[0].
+    pub fn feedback_gain(&self) -> &RowDVector<f64> {
+        &self.k0
+    }
+
+    /// Scratch space for [`Rhmpc::control`], so that a step allocates nothing.
+    pub fn scratch(&self) -> Scratch {
+        let n = self.ql.len();
+        Scratch {
+            m: DVector::zeros(n),
+            next: DVector::zeros(n),
+        }
+    }
+
+    /// The online part for state `x` and reference `y_est[0..=T]` (at least
+    /// T + 1 values; y_est[0] is the current time, which the control cannot
+    /// change and does not use).
+    pub fn control(&self, x: &DVector<f64>, y_est: &[f64], scratch: &mut Scratch) -> Control {
+        let t = self.horizon;
+        let Scratch { m, next } = scratch;
+        // M[T]
+        match self.terminal {
+            Terminal::Consistent => m.copy_from(&(&self.ql * -y_est[t])),
+            Terminal::Thesis => m.fill(0.0),
+        }
+        // M[k] = (Φᵀ + Kᵀ[k] Γᵀ) M[k+1] − Q L y_est[k], k = T−1 .. 1   (4.55)
+        for k in (1..t).rev() {
+            self.transition[k - 1].mul_to(m, next);
+            next.axpy(-y_est[k], &self.ql, 1.0);
+            std::mem::swap(m, next);
+        }
+        Control {
+            feedback: (&self.k0 * x)[(0, 0)],
+            feedforward: -(&self.g0 * &*m)[(0, 0)],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reduction::ReducedAxis;
+    use phantom_plant::transfer_function::AXES;
+
+    fn axis_model(i: usize) -> Discrete {
+        ReducedAxis::new(&AXES[i])
+            .unwrap()
+            .model()
+            .discretise(0.0005)
+    }
+
+    /// The first control of the finite-horizon problem solved directly: the
+    /// states x[j] = Φʲ x0 + Σ_{i<j} Φ^{j−1−i} Γ u[i] stacked, and the
+    /// weighted least-squares problem
+    /// min Σ_{j=1}^{T} ‖Q^½ (x[j] − x_est[j])‖² + Σ R u[i]² solved by SVD.
+    fn batch_first_control(
+        m: &Discrete,
+        q: &DMatrix<f64>,
+        r: f64,
+        x0: &DVector<f64>,
+        x_est: &[DVector<f64>],
+    ) -> f64 {
+        let n = m.phi.nrows();
+        let t = x_est.len() - 1;
+        // Q^½ from the symmetric eigen-decomposition (Q is only semi-definite
+        // in principle; its tiny eigenvalues are clamped at zero).
+        let e = q.clone().symmetric_eigen();
+        let sq = &e.eigenvectors
+            * DMatrix::from_diagonal(&e.eigenvalues.map(|v| v.max(0.0).sqrt()))
+            * e.eigenvectors.transpose();
+        let rows = t * n + t;
+        let mut a = DMatrix::zeros(rows, t);
+        let mut b = DVector::zeros(rows);
+        let mut phi_j = DMatrix::identity(n, n);
+        // powers[p] = Φᵖ Γ
+        let mut powers = vec![m.gamma.clone()];
+        for _ in 1..t {
+            let last = &m.phi * powers.last().unwrap();
+            powers.push(last);
+        }
+        for j in 1..=t {
+            phi_j = &m.phi * phi_j;
+            let free = &phi_j * x0;
+            let target = &sq * (&x_est[j] - free);
+            for r_ in 0..n {
+                b[(j - 1) * n + r_] = target[r_];
+            }
+            for i in 0..j {
+                let col = &sq * &powers[j - 1 - i];
+                for r_ in 0..n {
+                    a[((j - 1) * n + r_, i)] = col[r_];
+                }
+            }
+        }
+        for i in 0..t {
+            a[(t * n + i, i)] = r.sqrt();
+        }
+        let u = a.svd(true, true).solve(&b, 1e-300).unwrap();
+        u[0]
+    }
+
+    #[test]
+    fn first_control_equals_the_batch_least_squares_solution() {
+        // Three (T, Q2, R) cases on the reduced axes, random states and references.
+        let cases = [
+            (
+                0,
+                5usize,
+                Weights {
+                    q1: 5e-16,
+                    q2: 50.0,
+                    r: 0.003,
+                },
+            ),
+            (
+                1,
+                12,
+                Weights {
+                    q1: 1e-3,
+                    q2: 30.0,
+                    r: 0.05,
+                },
+            ),
+            (
+                2,
+                25,
+                Weights {
+                    q1: 0.0,
+                    q2: 300.0,
+                    r: 0.5,
+                },
+            ),
+        ];
+        let mut seed = 12345u64;
+        let mut rand = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for (axis, t, w) in cases {
+            let m = axis_model(axis);
+            let c = Rhmpc::new(&m, t, w, Terminal::Consistent).unwrap();
+            let n = m.phi.nrows();
+            let x0 = DVector::from_fn(n, |_, _| rand() * 1e-2);
+            let y_est: Vec<f64> = (0..=t).map(|_| rand() * 4.0).collect();
+            let hh = (&m.c * m.c.transpose())[(0, 0)];
+            let x_est: Vec<DVector<f64>> =
+                y_est.iter().map(|y| m.c.transpose() * (*y / hh)).collect();
+            let u = c.control(&x0, &y_est, &mut c.scratch()).total();
+            let want = batch_first_control(&m, c.q(), w.r, &x0, &x_est);
+            let rel = (u - want).abs() / want.abs();
+            eprintln!(
+                "axis {}, T = {t}: u[0] = {u:.12e}, batch {want:.12e}, relative difference {rel:.2e}",
+                axis + 1
+            );
+            assert!(
+                rel < 1e-9,
+                "axis {axis}, T = {t}: {u} against {want} ({rel:e})"
+            );
+        }
+    }
+
+    #[test]
+    fn the_thesis_terminal_condition_differs_only_through_the_last_reference() {
+        // With M[T] = 0 the control is the consistent one minus the effect of
+        // y_est[T]: both agree when y_est[T] = 0.
+        let m = axis_model(1);
+        let w = Weights::table_5_1(1);
+        let a = Rhmpc::new(&m, 50, w, Terminal::Consistent).unwrap();
+        let b = Rhmpc::new(&m, 50, w, Terminal::Thesis).unwrap();
+        let x = DVector::from_row_slice(&[0.1, -0.2, 0.01, 0.02]);
+        let mut y: Vec<f64> = (0..=50).map(|k| (k as f64 * 0.1).sin()).collect();
+        let mut s = a.scratch();
+        assert_ne!(a.control(&x, &y, &mut s), b.control(&x, &y, &mut s));
+        y[50] = 0.0;
+        let (ca, cb) = (a.control(&x, &y, &mut s), b.control(&x, &y, &mut s));
+        assert!((ca.total() - cb.total()).abs() <= 1e-12 * ca.total().abs());
+    }
+
+    #[test]
+    fn bad_weights_are_refused() {
+        let m = axis_model(0);
+        let bad = Weights {
+            q1: 0.0,
+            q2: 1.0,
+            r: 0.0,
+        };
+        assert!(
+            Rhmpc::new(&m, 10, bad, Terminal::Consistent)
+                .unwrap_err()
+                .contains("R must be positive")
+        );
+        assert!(Rhmpc::new(&m, 0, Weights::table_5_1(0), Terminal::Consistent).is_err());
+    }
+}
