@@ -31,7 +31,7 @@ pub fn ackermann(m: &Discrete, poles: &[f64]) -> Result<DVector<f64>, String> {
     if poles.len() != n {
         return Err(format!("{} observer poles for {n} states", poles.len()));
     }
-    if let Some(p) = poles.iter().find(|p| !(p.abs() < 1.0)) {
+    if let Some(p) = poles.iter().find(|p| p.is_nan() || p.abs() >= 1.0) {
         return Err(format!("observer pole {p} is not inside the unit circle"));
     }
     // Work with Φ − I (Φ = I + O(h)): α(Φ) expanded in powers of (Φ − I),
@@ -58,18 +58,17 @@ pub fn ackermann(m: &Discrete, poles: &[f64]) -> Result<DVector<f64>, String> {
     // Ackermann's eₙ column becomes the last row's: solve 𝒪_d v = eₙ sₙ.
     let mut o = DMatrix::zeros(n, n);
     let mut row = m.c.clone();
-    let mut scale = vec![0.0; n];
+    let mut last_norm = 1.0;
     for i in 0..n {
-        let norm = row.norm();
-        if norm == 0.0 {
+        last_norm = row.norm();
+        if last_norm == 0.0 {
             return Err("the model is not observable from its output".into());
         }
-        scale[i] = norm;
-        o.set_row(i, &(&row / norm));
+        o.set_row(i, &(&row / last_norm));
         row = &row * &d;
     }
     let mut e = DVector::zeros(n);
-    e[n - 1] = 1.0 / scale[n - 1];
+    e[n - 1] = 1.0 / last_norm;
     let v = o
         .lu()
         .solve(&e)

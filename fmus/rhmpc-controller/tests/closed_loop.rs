@@ -1,0 +1,93 @@
+//! The RHMPC with the prediction observer, designed on the reduced 4-state
+//! axes, driving the full 6-state axes (B.1)-(B.3) as PhantomPlant
+//! discretises them, with the exact future of a 2 Hz reference with
+//! harmonics (the heartbeat's fundamental and its 4 and 6 Hz harmonics,
+//! section 2.2).
+
+use nalgebra::{DVector, SVector};
+use phantom_plant::discretisation::{DiscreteAxis, N};
+use phantom_plant::transfer_function::AXES;
+use rhmpc_controller::observer::Observer;
+use rhmpc_controller::reduction::ReducedAxis;
+use rhmpc_controller::rhmpc::{Rhmpc, Terminal, Weights};
+
+const H: f64 = 0.0005;
+const T: usize = 50;
+
+fn reference(t: f64) -> f64 {
+    let w = 2.0 * std::f64::consts::PI * 2.0;
+    3.0 * (w * t).sin() + 1.0 * (2.0 * w * t + 0.5).sin() + 0.3 * (3.0 * w * t + 1.0).sin()
+}
+
+/// RMS tracking error over 1-4 s (mm), RMS torque (N·mm) and the
+/// reference's RMS, for axis `i` with weights `w`.
+fn track(i: usize, w: Weights, poles: [f64; 4]) -> (f64, f64, f64) {
+    let reduced = ReducedAxis::new(&AXES[i]).unwrap();
+    let model = reduced.model().discretise(H);
+    let ctrl = Rhmpc::new(&model, T, w, Terminal::Consistent).unwrap();
+    let mut scratch = ctrl.scratch();
+    let mut obs = Observer::new(&model, &poles).unwrap();
+    let plant = DiscreteAxis::new(&AXES[i], H);
+    let mut x: SVector<f64, N> = plant.rest_state(0.0);
+    let (mut e2, mut u2, mut r2, mut n) = (0.0, 0.0, 0.0, 0.0);
+    let mut y_est = vec![0.0; T + 1];
+    for k in 0..8000 {
+        let t = k as f64 * H;
+        let y = plant.position(&x);
+        for (m, v) in y_est.iter_mut().enumerate() {
+            *v = reference(t + m as f64 * H);
+        }
+        let u = ctrl.control(&obs.state, &y_est, &mut scratch).total();
+        if t >= 1.0 {
+            e2 += (y - reference(t)).powi(2);
+            u2 += u * u;
+            r2 += reference(t).powi(2);
+            n += 1.0;
+        }
+        obs.step(&model, y, u);
+        plant.step(&mut x, u);
+        let _: &DVector<f64> = &obs.state;
+    }
+    ((e2 / n).sqrt(), (u2 / n).sqrt(), (r2 / n).sqrt())
+}
+
+#[test]
+fn fast_observer_poles_destabilise_the_axes_with_high_modes() {
+    let (e, _, _) = track(1, Weights::table_5_1(1), [0.5, 0.6, 0.7, 0.8]);
+    assert!(
+        e.is_nan() || e >= 1.0,
+        "axis 2 with observer poles 0.5-0.8: {e} mm"
+    );
+}
+
+#[test]
+fn exact_reference_is_tracked_to_under_one_percent_of_its_rms() {
+    // Observer poles 0.8-0.9 (A.1: "between 0.5 and 0.9"). Faster ones,
+    // 0.5-0.8, make axes 2 and 3 unstable: the observer's gain then excites
+    // the 124 and 230 Hz modes the reduced model leaves out.
+    let poles = [0.8, 0.85, 0.9, 0.9];
+    for i in 0..3 {
+        let (table, effort_t, rms) = track(i, Weights::table_5_1(i), poles);
+        // Tuned for this reference (so in-sample): Q2 swept ×1, 3, 10, 30,
+        // 100 over Table 5.1's; ×3 is the largest that every axis takes with
+        // margin (axis 2 diverges at ×10, axis 3 at ×30: the modes the
+        // reduced model leaves out).
+        let w0 = Weights::table_5_1(i);
+        let tuned = Weights {
+            q2: 3.0 * w0.q2,
+            ..w0
+        };
+        let (e, effort, _) = track(i, tuned, poles);
+        eprintln!(
+            "axis {}: Table 5.1 weights {table:.5} mm ({:.2} % of {rms:.3} mm RMS, effort {effort_t:.1} N·mm); tuned {e:.5} mm ({:.2} %, effort {effort:.1} N·mm)",
+            i + 1,
+            100.0 * table / rms,
+            100.0 * e / rms
+        );
+        assert!(
+            e < 0.01 * rms,
+            "axis {}: {e} mm against {rms} mm RMS",
+            i + 1
+        );
+    }
+}
