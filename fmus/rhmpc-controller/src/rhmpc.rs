@@ -199,9 +199,15 @@ impl Rhmpc {
     pub fn control(&self, x: &DVector<f64>, y_est: &[f64], scratch: &mut Scratch) -> Control {
         let t = self.horizon;
         let Scratch { m, next } = scratch;
+        let dot = |a: &RowDVector<f64>, b: &DVector<f64>| -> f64 {
+            a.iter().zip(b.iter()).map(|(a, b)| a * b).sum()
+        };
         // M[T]
         match self.terminal {
-            Terminal::Consistent => m.copy_from(&(&self.ql * -y_est[t])),
+            Terminal::Consistent => m
+                .iter_mut()
+                .zip(self.ql.iter())
+                .for_each(|(m, q)| *m = -q * y_est[t]),
             Terminal::Thesis => m.fill(0.0),
         }
         // M[k] = (Φᵀ + Kᵀ[k] Γᵀ) M[k+1] − Q L y_est[k], k = T−1 .. 1   (4.55)
@@ -211,8 +217,8 @@ impl Rhmpc {
             std::mem::swap(m, next);
         }
         Control {
-            feedback: (&self.k0 * x)[(0, 0)],
-            feedforward: -(&self.g0 * &*m)[(0, 0)],
+            feedback: dot(&self.k0, x),
+            feedforward: -dot(&self.g0, m),
         }
     }
 }
