@@ -11,8 +11,10 @@
 //! per-axis realisations, Gramians and Hankel singular values as JSON for the
 //! tests that compare them with scipy.
 
+pub mod baselines;
 pub mod lyapunov;
 pub mod observer;
+pub mod placement;
 pub mod reduction;
 pub mod rhmpc;
 pub mod state_space;
