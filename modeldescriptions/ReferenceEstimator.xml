@@ -4917,7 +4917,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 1220 -->
-    <ScalarVariable name="confidence" valueReference="1219" causality="output" variability="continuous" initial="calculated" description="Confidence of the estimate (0-1): the ECG detector's confidence divided by 1 + (predictionError / confidenceScale)^2 (the constant mode ignores the ECG)">
+    <ScalarVariable name="confidence" valueReference="1219" causality="output" variability="continuous" initial="calculated" description="Confidence of the estimate (0-1): the ECG detector's confidence divided by 1 + (predictionError / confidenceScale)^2 (the constant and exact modes use 1 for the detector&apos;s)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 1221 -->

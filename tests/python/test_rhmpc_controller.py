@@ -49,3 +49,67 @@ def test_split_reproduces_appendix_b(axes):
         # The reduced axis: within twice the discarded Hankel singular values of it.
         err = np.abs(response(ax["reduced"], w) - g)
         assert err.max() <= ax["bound"] * (1 + 1e-9), (ax["axis"], err.max(), ax["bound"])
+
+
+def vr(md, name):
+    return next(v.valueReference for v in md.modelVariables if v.name == name)
+
+
+def slave(model, name, ints=None):
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    from conftest import fmu_path
+
+    path = str(fmu_path(model))
+    md = read_model_description(path)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for k, v in (ints or {}).items():
+        s.setInteger([vr(md, k)], [v])
+    s.exitInitializationMode()
+    return s, md
+
+
+def reference(t):
+    w = 2 * np.pi * 2.0
+    return 3 * np.sin(w * t) + np.sin(2 * w * t + 0.5) + 0.3 * np.sin(3 * w * t + 1)
+
+
+@pytest.mark.parametrize("mode", [0, 1])
+def test_controller_tracks_phantom_plant_in_fmpy(mode):
+    # fmpy's FMU2Slave as the master: RhmpcController and PhantomPlant, the
+    # exact future of a 2 Hz reference with harmonics on all three axes, one
+    # 0.5 ms step each. The RHMPC tracks to under 1 % of the reference's RMS
+    # (issue 11; the Rust closed-loop test measures 0.19-0.63 %). PD with its
+    # default gains (10 Hz) tracks to under 40 % (a 10 Hz loop lags a 2 Hz
+    # motion with 4 and 6 Hz harmonics: 0.74 mm, 33 %, without the delay).
+    # Pole placement is not tuned yet (unstable on axis 2 with its defaults).
+    h, n = 0.0005, 8000
+    ctrl, cmd = slave("RhmpcController", "ctrl", {"mode": mode})
+    plant, pmd = slave("PhantomPlant", "plant")
+    pos = [vr(pmd, f"position{i}") for i in "123"]
+    tq_in = [vr(pmd, f"torque{i}") for i in "123"]
+    tq_out = [vr(cmd, f"torque{i}") for i in "123"]
+    c_pos = [vr(cmd, f"position{i}") for i in "123"]
+    y_est = [[vr(cmd, f"yEst{i}_{m}") for m in range(201)] for i in "123"]
+    err, ref = [], []
+    for k in range(n):
+        t = k * h
+        y = plant.getReal(pos)
+        future = list(reference(t + h * np.arange(201)))
+        ctrl.setReal(c_pos, y)
+        for i in range(3):
+            ctrl.setReal(y_est[i], future)
+        plant.setReal(tq_in, ctrl.getReal(tq_out))
+        plant.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        ctrl.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        if t >= 1.0:
+            err.append(np.array(y) - reference(t))
+            ref.append(reference(t))
+    rms = np.sqrt(np.mean(np.square(err), axis=0))
+    motion = np.sqrt(np.mean(np.square(ref)))
+    bound = 0.01 if mode == 0 else 0.4
+    assert np.all(rms < bound * motion), (mode, rms, motion)

@@ -798,10 +798,14 @@ pub unsafe fn get_string_status<M: Model>(
 }
 
 /// Emits the 34 FMI 2.0 Co-Simulation functions of model `$model` as unmangled
-/// C symbols. Invoke once, in the FMU crate's root.
+/// C symbols. Invoke once, in the FMU crate's root. The functions exist only
+/// with the invoking crate's feature `fmi-exports` (on by default in every
+/// FMU crate), so that another FMU crate can link this one's model as a
+/// library (`default-features = false`) without two sets of FMI symbols.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
+        #[cfg(feature = "fmi-exports")]
         #[allow(missing_docs, non_snake_case, clippy::missing_safety_doc)]
         mod fmi2_exports {
             #[allow(unused_imports)]

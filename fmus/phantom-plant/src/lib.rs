@@ -7,11 +7,9 @@
 //! by zero-order hold at an internal step (default 0.5 ms, the dissertation's
 //! sampling time).
 //!
-//! [`plant`] is the model in plain Rust; [`fmu`] declares it as an FMU.
+//! The axis models are [`armc_phantom`]'s (re-exported here); [`plant`] is
+//! the three-axis model in plain Rust; [`fmu`] declares it as an FMU.
 
-#[cfg(test)]
-mod continuous;
-pub mod discretisation;
+pub use armc_phantom::{discretisation, transfer_function};
 pub mod fmu;
 pub mod plant;
-pub mod transfer_function;

@@ -92,8 +92,8 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::continuous::{step_response, step_velocity};
     use crate::transfer_function::{G1, G2, G3};
+    use armc_phantom::continuous::{step_response, step_velocity};
 
     const H: f64 = 0.0005;
 

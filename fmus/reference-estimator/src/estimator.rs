@@ -259,10 +259,12 @@ impl Estimator {
         self.err_ms.sqrt()
     }
 
-    /// The confidence: the detector's, lowered as the one-step error grows.
+    /// The confidence: the detector's (1 in the constant and exact modes),
+    /// lowered as the one-step error grows.
     pub fn confidence(&self) -> f64 {
         let q = self.prediction_error() / self.s.confidence_scale;
-        let c = if self.s.mode == Mode::Constant {
+        // The constant mode does not use the ECG; the exact mode knows the future.
+        let c = if matches!(self.s.mode, Mode::Constant | Mode::Exact) {
             1.0
         } else {
             self.ecg_confidence

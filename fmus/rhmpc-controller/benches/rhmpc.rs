@@ -2,9 +2,9 @@
 //! and 1000 for one axis (n = 4): T − 1 products of a 4 × 4 matrix with a
 //! vector, so it should grow as O(T n²).
 
+use armc_phantom::transfer_function::AXES;
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::DVector;
-use phantom_plant::transfer_function::AXES;
 use rhmpc_controller::reduction::ReducedAxis;
 use rhmpc_controller::rhmpc::{Rhmpc, Terminal, Weights};
 

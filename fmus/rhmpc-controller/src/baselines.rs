@@ -108,7 +108,7 @@ impl PolePlacement {
 mod tests {
     use super::*;
     use crate::reduction::ReducedAxis;
-    use phantom_plant::transfer_function::AXES;
+    use armc_phantom::transfer_function::AXES;
 
     #[test]
     fn the_steady_state_feedforward_solves_a_15() {

@@ -12,6 +12,8 @@
 //! tests that compare them with scipy.
 
 pub mod baselines;
+pub mod controller;
+pub mod fmu;
 pub mod lyapunov;
 pub mod observer;
 pub mod placement;

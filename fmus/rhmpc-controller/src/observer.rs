@@ -45,7 +45,7 @@ impl Observer {
 mod tests {
     use super::*;
     use crate::reduction::ReducedAxis;
-    use phantom_plant::transfer_function::AXES;
+    use armc_phantom::transfer_function::AXES;
 
     #[test]
     fn the_estimate_converges_on_the_model() {

@@ -76,7 +76,7 @@ pub fn observer_gain(
 mod tests {
     use super::*;
     use crate::reduction::ReducedAxis;
-    use phantom_plant::transfer_function::AXES;
+    use armc_phantom::transfer_function::AXES;
 
     fn sorted_real_eigenvalues(m: &DMatrix<f64>) -> Vec<f64> {
         let mut ev: Vec<f64> = m.complex_eigenvalues().iter().map(|z| z.re).collect();

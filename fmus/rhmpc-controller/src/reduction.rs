@@ -30,9 +30,9 @@
 //! reduced model is the same up to a change of state coordinates. The error
 //! bound of balanced truncation holds: ‖G_s − G_r‖∞ ≤ 2 Σ_{i>k} σᵢ.
 
+use armc_phantom::transfer_function::TransferFunction;
 use nalgebra::{DMatrix, DVector, RowDVector};
 use num_complex::Complex64 as C;
-use phantom_plant::transfer_function::TransferFunction;
 
 use crate::lyapunov;
 use crate::state_space::StateSpace;
@@ -249,7 +249,7 @@ impl ReducedAxis {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use phantom_plant::transfer_function::AXES;
+    use armc_phantom::transfer_function::AXES;
 
     fn log_frequencies(n: usize) -> Vec<f64> {
         // 0.1 Hz to 1 kHz (rad/s).

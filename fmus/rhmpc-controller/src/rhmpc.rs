@@ -227,7 +227,7 @@ impl Rhmpc {
 mod tests {
     use super::*;
     use crate::reduction::ReducedAxis;
-    use phantom_plant::transfer_function::AXES;
+    use armc_phantom::transfer_function::AXES;
 
     fn axis_model(i: usize) -> Discrete {
         ReducedAxis::new(&AXES[i])

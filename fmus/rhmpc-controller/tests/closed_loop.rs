@@ -4,9 +4,9 @@
 //! harmonics (the heartbeat's fundamental and its 4 and 6 Hz harmonics,
 //! section 2.2).
 
+use armc_phantom::discretisation::{DiscreteAxis, N};
+use armc_phantom::transfer_function::AXES;
 use nalgebra::{DVector, SVector};
-use phantom_plant::discretisation::{DiscreteAxis, N};
-use phantom_plant::transfer_function::AXES;
 use rhmpc_controller::observer::Observer;
 use rhmpc_controller::reduction::ReducedAxis;
 use rhmpc_controller::rhmpc::{Rhmpc, Terminal, Weights};

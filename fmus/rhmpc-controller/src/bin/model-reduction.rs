@@ -4,8 +4,8 @@
 //! tests/python/test_rhmpc_controller.py); `model-reduction --steps` prints the
 //! Markdown table of full and reduced step responses in doc/reduction.md.
 
+use armc_phantom::transfer_function::AXES;
 use nalgebra::DMatrix;
-use phantom_plant::transfer_function::AXES;
 use rhmpc_controller::reduction::ReducedAxis;
 use rhmpc_controller::state_space::StateSpace;
 

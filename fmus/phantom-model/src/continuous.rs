@@ -1,4 +1,4 @@
-//! Test reference: the continuous step response of a transfer function by
+//! The continuous step response (a test reference) of a transfer function by
 //! partial fractions, independent of any state-space realisation.
 //!
 //! `G(s)/s = N(s) / (s³ D4(s))` with `D(s) = s² D4(s)`. The simple poles p_j of

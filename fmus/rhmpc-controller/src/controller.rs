@@ -1,0 +1,286 @@
+//! The three-axis controller the FMU runs: per axis the reduced model, the
+//! prediction observer (A.3) and one of the three control laws, with torque
+//! saturation and the safe mode of section 3.2.
+//!
+//! Timing (one control step per sample k, as in the thesis's 0.5 ms loop):
+//! the torque u[k] computed at step k − 1 is applied over step k. Taking the
+//! measured position y[k], the observer predicts x̄[k+1] from y[k] and the
+//! applied u[k] (A.3); the control law then gives u[k+1] from x̄[k+1] and the
+//! reference over k + 1 … k + 1 + T. The observer is fed the saturated
+//! torque, so a saturated actuator does not wind its estimate up (the
+//! control laws hold no integrator of their own).
+//!
+//! The reference tracked is r = w (y_est + b) + (1 − w) y: the predicted
+//! heartbeat plus the breathing component, blended by the feedforward weight
+//! w with the measured position y, which the controller then holds by
+//! feedback alone. w falls to 0 while the rhythm is flagged irregular or the
+//! confidence is below its threshold, and rises back to 1 when it is
+//! regular again, each over `fade_time`.
+
+use armc_phantom::transfer_function::AXES;
+use nalgebra::DVector;
+
+use crate::baselines::{Pd, PolePlacement};
+use crate::observer::Observer;
+use crate::reduction::ReducedAxis;
+use crate::rhmpc::{Rhmpc, Scratch, Terminal, Weights};
+use crate::state_space::Discrete;
+
+/// The control law.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Law {
+    /// Receding-horizon MPC (4.53)-(4.59).
+    Rhmpc = 0,
+    /// PD with the observer's velocity (A.4)-(A.7).
+    Pd = 1,
+    /// Pole placement with steady-state feedforward (A.8)-(A.19).
+    PolePlacement = 2,
+}
+
+impl Law {
+    /// The law of an FMU parameter value.
+    pub fn from_code(c: i32) -> Option<Law> {
+        [Law::Rhmpc, Law::Pd, Law::PolePlacement]
+            .into_iter()
+            .find(|l| *l as i32 == c)
+    }
+}
+
+/// Per-axis settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisSettings {
+    /// RHMPC weights.
+    pub weights: Weights,
+    /// PD gains (k_p, k_d).
+    pub pd: (f64, f64),
+    /// Torque limit (N·mm).
+    pub torque_limit: f64,
+}
+
+/// Everything the controller is configured with.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    /// The control law.
+    pub law: Law,
+    /// The control rate (Hz).
+    pub fs: f64,
+    /// The RHMPC horizon T.
+    pub horizon: usize,
+    /// The RHMPC terminal condition.
+    pub terminal: Terminal,
+    /// Observer poles.
+    pub observer_poles: [f64; 4],
+    /// Pole-placement poles.
+    pub pp_poles: [f64; 4],
+    /// Per axis.
+    pub axes: [AxisSettings; 3],
+    /// Confidence below which the feedforward fades out.
+    pub confidence_threshold: f64,
+    /// Time to fade fully out or in (s).
+    pub fade_time: f64,
+}
+
+#[derive(Clone, Debug)]
+enum LawState {
+    Rhmpc(Box<Rhmpc>, Scratch),
+    Pd(Pd),
+    PolePlacement(PolePlacement),
+}
+
+#[derive(Clone, Debug)]
+struct Axis {
+    model: Discrete,
+    law: LawState,
+    observer: Observer,
+    limit: f64,
+    /// The torque applied over the current step (saturated).
+    torque: f64,
+    /// Its feedback and feedforward parts (before saturation).
+    parts: (f64, f64),
+}
+
+/// What one step reads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs<'a> {
+    /// Measured position per axis (mm).
+    pub position: [f64; 3],
+    /// Per axis the predicted heartbeat y_est[0..] relative to the input time.
+    pub y_est: [&'a [f64]; 3],
+    /// Breathing per axis (mm).
+    pub breathing: [f64; 3],
+    /// The rhythm is flagged irregular.
+    pub irregular: bool,
+    /// The reference's confidence.
+    pub confidence: f64,
+}
+
+/// The controller of the three axes.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    s: Settings,
+    axes: Vec<Axis>,
+    weight: f64,
+    reference: Vec<f64>,
+}
+
+impl Controller {
+    /// Designs every axis; the error names the axis and what failed.
+    pub fn new(s: Settings) -> Result<Controller, String> {
+        if !(s.fs.is_finite() && s.fs > 0.0) {
+            return Err(format!("sampleRate {} Hz must be positive", s.fs));
+        }
+        let mut axes = Vec::with_capacity(3);
+        for (i, (g, a)) in AXES.iter().zip(&s.axes).enumerate() {
+            let name = |e: String| format!("axis {}: {e}", i + 1);
+            let reduced = ReducedAxis::new(g).map_err(name)?;
+            let continuous = reduced.model();
+            let model = continuous.discretise(1.0 / s.fs);
+            let law = match s.law {
+                Law::Rhmpc => {
+                    let c = Rhmpc::new(&model, s.horizon, a.weights, s.terminal).map_err(name)?;
+                    let scratch = c.scratch();
+                    LawState::Rhmpc(Box::new(c), scratch)
+                }
+                Law::Pd => LawState::Pd(Pd::new(&continuous, a.pd.0, a.pd.1).map_err(name)?),
+                Law::PolePlacement => {
+                    LawState::PolePlacement(PolePlacement::new(&model, &s.pp_poles).map_err(name)?)
+                }
+            };
+            let observer = Observer::new(&model, &s.observer_poles)
+                .map_err(|e| name(format!("observer: {e}")))?;
+            if a.torque_limit.is_nan() || a.torque_limit < 0.0 {
+                return Err(name(format!(
+                    "torque limit {} N·mm must not be negative",
+                    a.torque_limit
+                )));
+            }
+            axes.push(Axis {
+                model,
+                law,
+                observer,
+                limit: a.torque_limit,
+                torque: 0.0,
+                parts: (0.0, 0.0),
+            });
+        }
+        Ok(Controller {
+            reference: vec![0.0; s.horizon + 1],
+            axes,
+            weight: 1.0,
+            s,
+        })
+    }
+
+    /// Starts the observers at rest at the measured positions.
+    pub fn start(&mut self, position: [f64; 3]) {
+        for (ax, y) in self.axes.iter_mut().zip(position) {
+            // At rest at y: only the rigid-body position state, y = c0 x1.
+            let c0 = ax.model.c[0];
+            ax.observer.state.fill(0.0);
+            ax.observer.state[0] = y / c0;
+        }
+    }
+
+    /// One control step: takes y[k] and the reference, and sets the torque
+    /// for the next step.
+    pub fn step(&mut self, inp: &Inputs<'_>) {
+        let h = 1.0 / self.s.fs;
+        let target = if inp.irregular || inp.confidence < self.s.confidence_threshold {
+            0.0
+        } else {
+            1.0
+        };
+        let rate = h / self.s.fade_time;
+        self.weight = if target > self.weight {
+            (self.weight + rate).min(1.0)
+        } else {
+            (self.weight - rate).max(0.0)
+        };
+        let w = self.weight;
+        for (i, ax) in self.axes.iter_mut().enumerate() {
+            let y = inp.position[i];
+            // x̄[k+1] from y[k] and the torque applied over step k   (A.3)
+            ax.observer.step(&ax.model, y, ax.torque);
+            let x = &ax.observer.state;
+            let ref_at = |m: usize| {
+                let yest = inp.y_est[i];
+                let v = yest.get(m).or(yest.last()).copied().unwrap_or(0.0);
+                w * (v + inp.breathing[i]) + (1.0 - w) * y
+            };
+            ax.parts = match &mut ax.law {
+                LawState::Rhmpc(c, scratch) => {
+                    // The reference over k + 1 … k + 1 + T: the inputs are
+                    // relative to k, one sample earlier.
+                    for (m, r) in self.reference.iter_mut().enumerate() {
+                        *r = ref_at(m + 1);
+                    }
+                    let u = c.control(x, &self.reference, scratch);
+                    (u.feedback, u.feedforward)
+                }
+                LawState::Pd(pd) => (pd.control(ref_at(1), y, x), 0.0),
+                LawState::PolePlacement(pp) => {
+                    let ff = pp.n_bar * ref_at(1);
+                    (pp.control(ref_at(1), x) - ff, ff)
+                }
+            };
+            let u = ax.parts.0 + ax.parts.1;
+            ax.torque = u.clamp(-ax.limit, ax.limit);
+        }
+    }
+
+    /// The torque applied over the next step, axis `i`.
+    pub fn torque(&self, i: usize) -> f64 {
+        self.axes[i].torque
+    }
+
+    /// Feedback and feedforward parts of it, before saturation.
+    pub fn parts(&self, i: usize) -> (f64, f64) {
+        self.axes[i].parts
+    }
+
+    /// The observer's state of axis `i`.
+    pub fn state(&self, i: usize) -> &DVector<f64> {
+        &self.axes[i].observer.state
+    }
+
+    /// The feedforward weight w.
+    pub fn weight(&self) -> f64 {
+        self.weight
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &Settings {
+        &self.s
+    }
+
+    /// The numbers that make the state: per axis torque, parts and the
+    /// observer state, then w.
+    pub fn state_values(&self) -> Vec<f64> {
+        let mut v = Vec::new();
+        for ax in &self.axes {
+            v.extend([ax.torque, ax.parts.0, ax.parts.1]);
+            v.extend(ax.observer.state.iter());
+        }
+        v.push(self.weight);
+        v
+    }
+
+    /// Restores what [`Controller::state_values`] gave.
+    pub fn restore(&mut self, v: &[f64]) -> Result<(), String> {
+        let per = 3 + 4;
+        if v.len() != 3 * per + 1 {
+            return Err(format!(
+                "{} state values, expected {}",
+                v.len(),
+                3 * per + 1
+            ));
+        }
+        for (ax, c) in self.axes.iter_mut().zip(v.chunks(per)) {
+            ax.torque = c[0];
+            ax.parts = (c[1], c[2]);
+            ax.observer.state.copy_from_slice(&c[3..per]);
+        }
+        self.weight = v[3 * per].clamp(0.0, 1.0);
+        Ok(())
+    }
+}
