@@ -4921,7 +4921,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 1221 -->
-    <ScalarVariable name="predictionError" valueReference="1220" causality="output" variability="continuous" initial="calculated" description="RMS (3-D, averaged over about one constantPeriod) of the realised one-step error: the estimate of each sample made one sample earlier against its noise-filtered value">
+    <ScalarVariable name="predictionError" valueReference="1220" causality="output" variability="continuous" initial="calculated" description="RMS (3-D, averaged over about one constantPeriod) of the realised one-step error: the estimate of each sample made one sample earlier against its measured value (noise included)">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 1222 -->

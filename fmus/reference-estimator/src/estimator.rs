@@ -254,7 +254,8 @@ impl Estimator {
         self.axes[axis].last
     }
 
-    /// RMS of the realised one-step prediction error (mm, 3-D).
+    /// RMS of the realised one-step prediction error against the measured
+    /// position (mm, 3-D; measurement noise included).
     pub fn prediction_error(&self) -> f64 {
         self.err_ms.sqrt()
     }
@@ -292,8 +293,11 @@ impl Estimator {
                 Some(z) => z[i],
                 None => ax.filters.step(position[i]),
             };
+            // The estimates predict the position itself (delay-compensated),
+            // so they are scored against the measured sample, not its
+            // filtered (delayed) copy.
             if ax.predicted_next.is_finite() {
-                let e = ax.predicted_next - split.filtered;
+                let e = ax.predicted_next - position[i];
                 err += e * e;
             }
             ax.last = split;
