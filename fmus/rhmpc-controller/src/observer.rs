@@ -21,6 +21,8 @@ pub struct Observer {
     pub gain: DVector<f64>,
     /// The estimate x̄[k].
     pub state: DVector<f64>,
+    /// Scratch for the next estimate (a step allocates nothing).
+    next: DVector<f64>,
 }
 
 impl Observer {
@@ -29,15 +31,19 @@ impl Observer {
         Ok(Observer {
             gain: observer_gain(&m.phi, &m.c, poles)?,
             state: DVector::zeros(m.phi.nrows()),
+            next: DVector::zeros(m.phi.nrows()),
         })
     }
 
     /// One step of (A.3) with the measured output `y` and the control `u`
     /// applied over the step.
     pub fn step(&mut self, m: &Discrete, y: f64, u: f64) {
-        let innovation = y - (&m.c * &self.state)[(0, 0)];
-        let next = &m.phi * &self.state + &m.gamma * u + &self.gain * innovation;
-        self.state = next;
+        let hx: f64 = m.c.iter().zip(self.state.iter()).map(|(c, x)| c * x).sum();
+        let innovation = y - hx;
+        self.next.gemv(1.0, &m.phi, &self.state, 0.0);
+        self.next.axpy(u, &m.gamma, 1.0);
+        self.next.axpy(innovation, &self.gain, 1.0);
+        std::mem::swap(&mut self.state, &mut self.next);
     }
 }
 
