@@ -27,6 +27,7 @@
     <Unit name="N.mm/mm"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.mm.s/mm"><BaseUnit kg="1" m="1" s="-1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="mm/s"><BaseUnit m="1" s="-1" factor="0.001"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
@@ -2700,6 +2701,38 @@
     <ScalarVariable name="safeMode" valueReference="2" causality="output" variability="discrete" initial="calculated" description="True while the feedforward is faded fully out">
       <Boolean/>
     </ScalarVariable>
+    <!-- index 666 -->
+    <ScalarVariable name="torqueCompensation1" valueReference="659" causality="output" variability="continuous" initial="calculated" description="Rigid-body compensation part of the torque (gravity, Coriolis, friction), axis 1: (C(q,q&apos;)q&apos; + N(q) + friction) / kappa_1 of eq. 5.1 at the joint angles of the measured position (0 unless rigidBodyCompensation)">
+      <Real unit="N.mm"/>
+    </ScalarVariable>
+    <!-- index 667 -->
+    <ScalarVariable name="torqueCompensation2" valueReference="660" causality="output" variability="continuous" initial="calculated" description="Rigid-body compensation part of the torque (gravity, Coriolis, friction), axis 2: (C(q,q&apos;)q&apos; + N(q) + friction) / kappa_2 of eq. 5.1 at the joint angles of the measured position (0 unless rigidBodyCompensation)">
+      <Real unit="N.mm"/>
+    </ScalarVariable>
+    <!-- index 668 -->
+    <ScalarVariable name="torqueCompensation3" valueReference="661" causality="output" variability="continuous" initial="calculated" description="Rigid-body compensation part of the torque (gravity, Coriolis, friction), axis 3: (C(q,q&apos;)q&apos; + N(q) + friction) / kappa_3 of eq. 5.1 at the joint angles of the measured position (0 unless rigidBodyCompensation)">
+      <Real unit="N.mm"/>
+    </ScalarVariable>
+    <!-- index 669 -->
+    <ScalarVariable name="rigidBodyCompensation" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Add the rigid-body terms of eq. 5.1 for PhantomPlant's rigid_body mode (the bare published arm, torqueUnit identified): C(q,q&apos;)q&apos; + gravity N(q) at the joint angles of the measured position, and Coulomb friction frictionCompensation_i tanh(v_ref / frictionVelocity); the observer sees the torque without them">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 670 -->
+    <ScalarVariable name="frictionCompensation1" valueReference="662" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction level the compensation assumes at joint 1 (joint torque; PhantomPlant's coulombFriction1 default)">
+      <Real unit="N.mm" start="10" min="0" max="1000"/>
+    </ScalarVariable>
+    <!-- index 671 -->
+    <ScalarVariable name="frictionCompensation2" valueReference="663" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction level the compensation assumes at joint 2 (joint torque; PhantomPlant's coulombFriction2 default)">
+      <Real unit="N.mm" start="10" min="0" max="1000"/>
+    </ScalarVariable>
+    <!-- index 672 -->
+    <ScalarVariable name="frictionCompensation3" valueReference="664" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction level the compensation assumes at joint 3 (joint torque; PhantomPlant's coulombFriction3 default)">
+      <Real unit="N.mm" start="10" min="0" max="1000"/>
+    </ScalarVariable>
+    <!-- index 673 -->
+    <ScalarVariable name="frictionVelocity" valueReference="665" causality="parameter" variability="fixed" initial="exact" description="Velocity band of the friction compensation's sign, tanh(v_ref / frictionVelocity)">
+      <Real unit="mm/s" start="1" min="1e-06" max="1000"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2727,6 +2760,9 @@
       <Unknown index="632" dependencies=""/>
       <Unknown index="662" dependencies=""/>
       <Unknown index="665" dependencies=""/>
+      <Unknown index="666" dependencies=""/>
+      <Unknown index="667" dependencies=""/>
+      <Unknown index="668" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="611" dependencies=""/>
@@ -2753,6 +2789,9 @@
       <Unknown index="632" dependencies=""/>
       <Unknown index="662" dependencies=""/>
       <Unknown index="665" dependencies=""/>
+      <Unknown index="666" dependencies=""/>
+      <Unknown index="667" dependencies=""/>
+      <Unknown index="668" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

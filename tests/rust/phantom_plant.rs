@@ -240,13 +240,12 @@ fn bad_inputs_are_refused_with_variable_value_and_state() {
     inst.get_real(&[t1], &mut tq).unwrap();
     assert_eq!(tq[0], 0.0);
 
-    assert!(inst.do_step(0.0, 0.0007, true).is_err());
+    assert!(inst.do_step(0.0, 0.0, true).is_err());
     assert!(log_capture::logged(
         name,
         &[
             "fmi2DoStep",
-            "0.0007",
-            "not an integer multiple of internalStep 0.0005"
+            "communicationStepSize 0 is not a positive finite number"
         ]
     ));
     assert!(inst.do_step(0.25, H, true).is_err());

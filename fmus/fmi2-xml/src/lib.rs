@@ -60,9 +60,9 @@ mod tests {
     fn phantom_plant_description_is_read() {
         let md = phantom();
         assert_eq!(md.model_identifier, "PhantomPlant");
-        assert_eq!(md.variables.len(), 13);
+        assert_eq!(md.variables.len(), 28);
         assert!(md.flag("canGetAndSetFMUstate"));
-        assert_eq!(md.outputs.len(), 6);
+        assert_eq!(md.outputs.len(), 9);
         assert_eq!(md.outputs[0].dependencies, Some(vec![]));
     }
 
@@ -83,7 +83,7 @@ mod tests {
 
     #[test]
     fn broken_descriptions_are_refused_with_the_reason() {
-        let e = with(|s| s.replace("valueReference=\"12\"", "valueReference=\"14\"")).unwrap_err();
+        let e = with(|s| s.replace("valueReference=\"23\"", "valueReference=\"25\"")).unwrap_err();
         assert!(e.contains("without gaps"), "{e}");
         let e =
             with(|s| s.replacen("<Unknown index=\"9\" dependencies=\"\"/>", "", 1)).unwrap_err();

@@ -36,6 +36,24 @@ pub struct DiscreteAxis {
     pub c_position: SVector<f64, N>,
     /// Velocity output row (1/h) C̃ Ã (mm/s).
     pub c_velocity: SVector<f64, N>,
+    /// Van Loan's generator `[Ã B̃; 0 0]` in the scaled time τ = t / h.
+    generator: SMatrix<f64, 7, 7>,
+}
+
+/// The zero-order-hold transition over one interval: `x ← Φ x + Γ u`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hold {
+    /// Φ = e^{Ã Δτ}.
+    pub phi: SMatrix<f64, N, N>,
+    /// Γ = ∫₀^Δτ e^{Ãσ} dσ B̃.
+    pub gamma: SVector<f64, N>,
+}
+
+impl Hold {
+    /// x ← Φ x + Γ u.
+    pub fn step(&self, x: &mut SVector<f64, N>, u: f64) {
+        *x = self.phi * *x + self.gamma * u;
+    }
 }
 
 impl DiscreteAxis {
@@ -52,6 +70,7 @@ impl DiscreteAxis {
         }
         let b0 = scaled(g.num[0], 0);
         m[(N - 1, N)] = b0; // B̃ = b̃0 e6, in the augmented column
+        let generator = m;
         let e = m.exp();
         let phi = e.fixed_view::<N, N>(0, 0).into_owned();
         let gamma = e.fixed_view::<N, 1>(0, N).into_owned();
@@ -68,6 +87,19 @@ impl DiscreteAxis {
             gamma,
             c_position,
             c_velocity,
+            generator,
+        }
+    }
+
+    /// The exact zero-order hold over an interval of `dt` seconds in this
+    /// axis's state coordinates (those of the internal step `h`):
+    /// `[Φ Γ; 0 1] = exp([Ã B̃; 0 0] dt / h)`. Any `dt > 0` works, down to a few
+    /// ulps (then Φ = I and Γ ≈ 0 to rounding).
+    pub fn hold(&self, dt: f64) -> Hold {
+        let e = (self.generator * (dt / self.h)).exp();
+        Hold {
+            phi: e.fixed_view::<N, N>(0, 0).into_owned(),
+            gamma: e.fixed_view::<N, 1>(0, N).into_owned(),
         }
     }
 

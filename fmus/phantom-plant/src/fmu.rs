@@ -2,11 +2,12 @@
 //! (generated), the model is [`Plant`].
 
 use armc_fmi2::{
-    Environment, Model, ModelDescription, Phase, StateError, StateReader, StateWriter, StepError,
-    Values,
+    Environment, Model, ModelDescription, Phase, RealRef, StateError, StateReader, StateWriter,
+    StepError, Values,
 };
 
-use crate::plant::Plant;
+use crate::plant::{ModelKind, Plant, PlantConfig};
+use crate::rigid_body::{RigidBodyConfig, TorqueUnit};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
@@ -16,17 +17,61 @@ pub struct PhantomPlant {
     plant: Option<Plant>,
 }
 
-const INITIAL_POSITIONS: [armc_fmi2::RealRef; 3] = [
+const INITIAL_POSITIONS: [RealRef; 3] = [
     vr::INITIALPOSITION1,
     vr::INITIALPOSITION2,
     vr::INITIALPOSITION3,
 ];
-const TORQUES: [armc_fmi2::RealRef; 3] = [vr::TORQUE1, vr::TORQUE2, vr::TORQUE3];
-const POSITIONS: [armc_fmi2::RealRef; 3] = [vr::POSITION1, vr::POSITION2, vr::POSITION3];
-const VELOCITIES: [armc_fmi2::RealRef; 3] = [vr::VELOCITY1, vr::VELOCITY2, vr::VELOCITY3];
+const TORQUES: [RealRef; 3] = [vr::TORQUE1, vr::TORQUE2, vr::TORQUE3];
+const POSITIONS: [RealRef; 3] = [vr::POSITION1, vr::POSITION2, vr::POSITION3];
+const VELOCITIES: [RealRef; 3] = [vr::VELOCITY1, vr::VELOCITY2, vr::VELOCITY3];
+const JOINT_ANGLES: [RealRef; 3] = [vr::JOINTANGLE1, vr::JOINTANGLE2, vr::JOINTANGLE3];
+const FRICTION: [RealRef; 3] = [
+    vr::COULOMBFRICTION1,
+    vr::COULOMBFRICTION2,
+    vr::COULOMBFRICTION3,
+];
+const TORQUE_LIMITS: [RealRef; 3] = [vr::TORQUELIMIT1, vr::TORQUELIMIT2, vr::TORQUELIMIT3];
+
+/// The plant's configuration from the parameter values, or what is wrong with them.
+fn config(v: &Values) -> Result<PlantConfig, String> {
+    let model = match v.string(vr::MODEL) {
+        "linear" => ModelKind::Linear,
+        "rigid_body" => ModelKind::RigidBody,
+        other => {
+            return Err(format!(
+                "model = '{other}' (value reference {}): expected 'linear' or 'rigid_body'",
+                vr::MODEL.0
+            ));
+        }
+    };
+    let torque_unit = match v.string(vr::TORQUEUNIT) {
+        "identified" => TorqueUnit::Identified,
+        "joint" => TorqueUnit::Joint,
+        other => {
+            return Err(format!(
+                "torqueUnit = '{other}' (value reference {}): expected 'identified' or 'joint'",
+                vr::TORQUEUNIT.0
+            ));
+        }
+    };
+    Ok(PlantConfig {
+        model,
+        internal_step: v[vr::INTERNALSTEP],
+        initial_position: INITIAL_POSITIONS.map(|r| v[r]),
+        rigid_body: RigidBodyConfig {
+            payload: v[vr::PAYLOADMASS],
+            friction: FRICTION.map(|r| v[r]),
+            gravity: v[vr::GRAVITY],
+            torque_unit,
+        },
+        torque_limit: v[vr::TORQUESATURATION].then(|| TORQUE_LIMITS.map(|r| v[r])),
+        encoder: v[vr::ENCODERQUANTIZATION],
+    })
+}
 
 impl Model for PhantomPlant {
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION
@@ -39,19 +84,21 @@ impl Model for PhantomPlant {
     fn configure(&mut self, values: &Values, phase: Phase, _time: f64) -> Result<(), String> {
         // All parameters are fixed: they only act in Initialization.
         if phase == Phase::Initialization {
-            let y0 = INITIAL_POSITIONS.map(|r| values[r]);
-            self.plant = Some(Plant::new(values[vr::INTERNALSTEP], y0));
+            self.plant = Some(Plant::new(&config(values)?)?);
         }
         Ok(())
     }
 
     fn calculate_values(&self, values: &mut Values) {
         if let Some(p) = &self.plant {
-            for (r, y) in POSITIONS.iter().zip(p.positions()) {
-                values[*r] = y;
-            }
-            for (r, v) in VELOCITIES.iter().zip(p.velocities()) {
-                values[*r] = v;
+            for (refs, ys) in [
+                (POSITIONS, p.positions()),
+                (VELOCITIES, p.velocities()),
+                (JOINT_ANGLES, p.joint_angles()),
+            ] {
+                for (r, y) in refs.iter().zip(ys) {
+                    values[*r] = y;
+                }
             }
         }
     }
@@ -61,8 +108,7 @@ impl Model for PhantomPlant {
             .plant
             .as_mut()
             .ok_or_else(|| StepError::Failed("the plant was never initialised".into()))?;
-        let n = plant.steps_for(h).map_err(StepError::Rejected)?;
-        plant.advance(TORQUES.map(|r| values[r]), n);
+        plant.advance_by(TORQUES.map(|r| values[r]), h);
         if !plant.is_finite() {
             return Err(StepError::Failed(
                 "the plant state overflowed to a non-finite value".into(),
@@ -75,22 +121,17 @@ impl Model for PhantomPlant {
     fn save(&self, w: &mut StateWriter) {
         w.put_bool(self.plant.is_some());
         if let Some(p) = &self.plant {
-            w.put_f64(p.internal_step());
             w.put_f64s(&p.state());
         }
     }
 
-    fn load(&mut self, _values: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
+    fn load(&mut self, values: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
         self.plant = if r.bool("plant initialised")? {
-            let h = r.f64("internal step")?;
-            if !(h.is_finite() && h > 0.0) {
-                return Err(StateError(format!(
-                    "serialized internal step {h} is not positive"
-                )));
-            }
-            // Rebuilding Φ, Γ from h is deterministic: the same bits as before.
-            let mut p = Plant::new(h, [0.0; 3]);
-            let x = r.f64s_exact(18, "plant states")?;
+            // The parameters were saved with the values: the same plant, rebuilt
+            // deterministically, then its state.
+            let mut p = Plant::new(&config(values).map_err(StateError)?).map_err(StateError)?;
+            let n = p.state().len();
+            let x = r.f64s_exact(n, "plant states")?;
             p.set_state(&x).map_err(StateError)?;
             Some(p)
         } else {

@@ -1,234 +1,182 @@
-//! The three-axis plant: each axis its transfer function of Appendix B,
-//! discretised exactly at the internal step, driven by held torques.
+//! The plant in either mode, with what stands between it and the controller:
+//! the torque limits of the motors and the encoders' quantisation.
 
-use nalgebra::SVector;
+use armc_phantom::rigid_body::kinematics::jacobian;
+use armc_phantom::rigid_body::parameters::{PHANTOM_PREMIUM_15, encoder_resolution};
+use nalgebra::Vector3;
 
-use crate::discretisation::{DiscreteAxis, N};
-use crate::transfer_function::AXES;
+use crate::linear::LinearPlant;
+use crate::rigid_body::{RigidBodyConfig, RigidBodyPlant};
 
-/// Relative tolerance for "the communication step is an integer multiple of the
-/// internal step".
-const MULTIPLE_EPS: f64 = 1e-9;
+/// Which model maps torques to motion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelKind {
+    /// The identified transfer functions (B.1)-(B.3), decoupled axes.
+    Linear,
+    /// The rigid-body arm of (5.1).
+    RigidBody,
+}
 
-/// The PHANToM's three decoupled axes.
+/// Everything the plant is built from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantConfig {
+    /// The model.
+    pub model: ModelKind,
+    /// The linear mode's discretisation step, the rigid-body mode's largest
+    /// sub-step (s).
+    pub internal_step: f64,
+    /// Tip position at rest at the start (mm).
+    pub initial_position: [f64; 3],
+    /// The rigid-body mode's physical parameters.
+    pub rigid_body: RigidBodyConfig,
+    /// Torque limits (input units, N·mm), if the inputs saturate.
+    pub torque_limit: Option<[f64; 3]>,
+    /// Whether measured positions and angles are quantised to encoder counts.
+    pub encoder: bool,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "one plant per instance, held in place: the size costs nothing"
+)]
+enum Model {
+    Linear(LinearPlant),
+    RigidBody(RigidBodyPlant),
+}
+
+/// The plant: a model and its actuator and sensor limits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plant {
-    axes: [DiscreteAxis; 3],
-    x: [SVector<f64, N>; 3],
+    model: Model,
+    torque_limit: Option<[f64; 3]>,
+    encoder: bool,
+    /// Tip displacement per joint angle at the zero configuration (m/rad):
+    /// J(0) = diag(l1, l1, l2).
+    lever: [f64; 3],
 }
 
 impl Plant {
-    /// The plant discretised at internal step `h` (s), at rest at positions `y0` (mm).
-    pub fn new(h: f64, y0: [f64; 3]) -> Plant {
-        let axes = AXES.map(|g| DiscreteAxis::new(&g, h));
-        let x = [0, 1, 2].map(|i| axes[i].rest_state(y0[i]));
-        Plant { axes, x }
-    }
-
-    /// The internal step (s).
-    pub fn internal_step(&self) -> f64 {
-        self.axes[0].h
-    }
-
-    /// The number of internal steps in a communication step of `h` seconds, or why
-    /// `h` is not an integer multiple of the internal step.
-    pub fn steps_for(&self, h: f64) -> Result<u64, String> {
-        let hi = self.internal_step();
-        let n = (h / hi).round();
-        if n < 1.0 || (n * hi - h).abs() > MULTIPLE_EPS * h {
-            return Err(format!(
-                "communicationStepSize {h} s is not an integer multiple of internalStep {hi} s (nearest: {} steps)",
-                n.max(1.0)
-            ));
-        }
-        Ok(n as u64)
-    }
-
-    /// Advances `n` internal steps with `torque` (N·mm) held on each axis.
-    pub fn advance(&mut self, torque: [f64; 3], n: u64) {
-        for ((axis, x), u) in self.axes.iter().zip(self.x.iter_mut()).zip(torque) {
-            for _ in 0..n {
-                axis.step(x, u);
+    /// Builds the plant at rest, or says why it cannot be.
+    pub fn new(c: &PlantConfig) -> Result<Plant, String> {
+        let model = match c.model {
+            ModelKind::Linear => {
+                Model::Linear(LinearPlant::new(c.internal_step, c.initial_position))
             }
+            ModelKind::RigidBody => Model::RigidBody(RigidBodyPlant::new(
+                &c.rigid_body,
+                c.internal_step,
+                c.initial_position,
+            )?),
+        };
+        let j0 = jacobian(&PHANTOM_PREMIUM_15, &Vector3::zeros());
+        Ok(Plant {
+            model,
+            torque_limit: c.torque_limit,
+            encoder: c.encoder,
+            lever: [0, 1, 2].map(|i| j0[(i, i)]),
+        })
+    }
+
+    /// Which model this is.
+    pub fn kind(&self) -> ModelKind {
+        match self.model {
+            Model::Linear(_) => ModelKind::Linear,
+            Model::RigidBody(_) => ModelKind::RigidBody,
         }
     }
 
-    /// Axis positions (mm).
+    /// The torque the motors deliver for a commanded `torque`: clipped to the
+    /// limits where the inputs saturate.
+    pub fn applied_torque(&self, torque: [f64; 3]) -> [f64; 3] {
+        match self.torque_limit {
+            Some(l) => [0, 1, 2].map(|i| torque[i].clamp(-l[i], l[i])),
+            None => torque,
+        }
+    }
+
+    /// Advances by `h` seconds (any h > 0) with `torque` (N·mm) commanded and held.
+    pub fn advance_by(&mut self, torque: [f64; 3], h: f64) {
+        let u = self.applied_torque(torque);
+        match &mut self.model {
+            Model::Linear(p) => p.advance_by(u, h),
+            Model::RigidBody(p) => p.advance_by(u, h),
+        }
+    }
+
+    /// A joint angle as its encoder reads it: to the nearest count if the
+    /// encoders quantise.
+    fn measured_angle(&self, i: usize, q: f64) -> f64 {
+        if self.encoder {
+            let r = encoder_resolution(i);
+            (q / r).round() * r
+        } else {
+            q
+        }
+    }
+
+    /// The measured joint angles (rad). In the linear mode, the angle each axis
+    /// position implies at the zero configuration, y_i / J_ii(0).
+    pub fn joint_angles(&self) -> [f64; 3] {
+        let q = match &self.model {
+            Model::Linear(p) => {
+                let y = p.positions();
+                [0, 1, 2].map(|i| y[i] * 1e-3 / self.lever[i])
+            }
+            Model::RigidBody(p) => p.joint_angles(),
+        };
+        [0, 1, 2].map(|i| self.measured_angle(i, q[i]))
+    }
+
+    /// The measured tip position (mm): from the measured joint angles.
     pub fn positions(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| self.axes[i].position(&self.x[i]))
+        match &self.model {
+            Model::Linear(p) if !self.encoder => p.positions(),
+            Model::Linear(_) => {
+                let q = self.joint_angles();
+                [0, 1, 2].map(|i| q[i] * self.lever[i] * 1e3)
+            }
+            Model::RigidBody(p) => p.tip(&self.joint_angles()),
+        }
     }
 
-    /// Axis velocities (mm/s).
+    /// The tip velocity (mm/s), unquantised.
     pub fn velocities(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| self.axes[i].velocity(&self.x[i]))
+        match &self.model {
+            Model::Linear(p) => p.velocities(),
+            Model::RigidBody(p) => p.velocities(),
+        }
     }
 
-    /// The state vectors, axis after axis.
+    /// The rigid-body model, in that mode.
+    pub fn rigid_body(&self) -> Option<&RigidBodyPlant> {
+        match &self.model {
+            Model::RigidBody(p) => Some(p),
+            Model::Linear(_) => None,
+        }
+    }
+
+    /// The model's state.
     pub fn state(&self) -> Vec<f64> {
-        self.x.iter().flat_map(|x| x.iter().copied()).collect()
+        match &self.model {
+            Model::Linear(p) => p.state(),
+            Model::RigidBody(p) => p.state(),
+        }
     }
 
-    /// Restores a state from [`Plant::state`]'s layout.
+    /// Restores [`Plant::state`].
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
-        if s.len() != 3 * N {
-            return Err(format!(
-                "plant state has {} values, expected {}",
-                s.len(),
-                3 * N
-            ));
+        match &mut self.model {
+            Model::Linear(p) => p.set_state(s),
+            Model::RigidBody(p) => p.set_state(s),
         }
-        for (i, x) in self.x.iter_mut().enumerate() {
-            *x = SVector::<f64, N>::from_column_slice(&s[i * N..(i + 1) * N]);
-        }
-        Ok(())
     }
 
     /// Whether every state is finite.
     pub fn is_finite(&self) -> bool {
-        self.x.iter().all(|x| x.iter().all(|v| v.is_finite()))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::transfer_function::{G1, G2, G3};
-    use armc_phantom::continuous::{step_response, step_velocity};
-
-    const H: f64 = 0.0005;
-
-    fn rel_err(got: &[f64], want: &[f64]) -> f64 {
-        let scale = want.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        got.iter()
-            .zip(want)
-            .fold(0.0_f64, |m, (g, w)| m.max((g - w).abs()))
-            / scale
-    }
-
-    /// Exact ZOH sampling reproduces the continuous step response at the sample
-    /// instants: compared with the inverse Laplace transform of G(s)/s computed by
-    /// partial fractions (module `continuous`), which shares no code with the
-    /// matrix-exponential route.
-    #[test]
-    fn step_response_matches_continuous_transfer_function() {
-        for (i, g) in [G1, G2, G3].iter().enumerate() {
-            let mut p = Plant::new(H, [0.0; 3]);
-            let mut torque = [0.0; 3];
-            torque[i] = 1.0;
-            let (mut y, mut v, mut y_ref, mut v_ref) = (vec![], vec![], vec![], vec![]);
-            for k in 1..=1000 {
-                p.advance(torque, 1);
-                let t = k as f64 * H;
-                y.push(p.positions()[i]);
-                v.push(p.velocities()[i]);
-                y_ref.push(step_response(g, t));
-                v_ref.push(step_velocity(g, t));
-                // The other axes are decoupled and stay at rest.
-                assert_eq!(p.positions()[(i + 1) % 3], 0.0);
-            }
-            let (ey, ev) = (rel_err(&y, &y_ref), rel_err(&v, &v_ref));
-            assert!(ey < 1e-9, "axis {}: position error {ey:e}", i + 1);
-            assert!(ev < 1e-9, "axis {}: velocity error {ev:e}", i + 1);
-        }
-    }
-
-    /// A staircase sine (the held input a ZOH plant sees) against the continuous
-    /// response built by superposing shifted continuous step responses:
-    /// y(t_n) = Σ_k (u_k − u_{k−1}) y_step(t_n − t_k).
-    #[test]
-    fn sine_response_matches_superposed_continuous_steps() {
-        let f = 2.0; // Hz, the heartbeat's fundamental (dissertation 2.2)
-        let n = 800;
-        let u: Vec<f64> = (0..n)
-            .map(|k| 10.0 * (2.0 * std::f64::consts::PI * f * k as f64 * H).sin())
-            .collect();
-        for (i, g) in [G1, G2, G3].iter().enumerate() {
-            let mut p = Plant::new(H, [0.0; 3]);
-            let mut got = Vec::with_capacity(n);
-            for uk in &u {
-                let mut torque = [0.0; 3];
-                torque[i] = *uk;
-                p.advance(torque, 1);
-                got.push(p.positions()[i]);
-            }
-            let y_step: Vec<f64> = (0..=n).map(|j| step_response(g, j as f64 * H)).collect();
-            let want: Vec<f64> = (1..=n)
-                .map(|m| {
-                    (0..m)
-                        .map(|k| {
-                            let du = u[k] - if k == 0 { 0.0 } else { u[k - 1] };
-                            du * y_step[m - k]
-                        })
-                        .sum()
-                })
-                .collect();
-            let e = rel_err(&got, &want);
-            assert!(e < 1e-8, "axis {}: sine response error {e:e}", i + 1);
-        }
-    }
-
-    /// At rest at y0 with zero torque the plant stays exactly where it is.
-    #[test]
-    fn rest_is_an_equilibrium() {
-        let mut p = Plant::new(H, [1.5, -2.0, 30.0]);
-        p.advance([0.0; 3], 2000);
-        for (y, y0) in p.positions().iter().zip([1.5, -2.0, 30.0]) {
-            assert!((y - y0).abs() < 1e-12 * y0.abs(), "{y} vs {y0}");
-        }
-        assert!(p.velocities().iter().all(|v| v.abs() < 1e-9));
-    }
-
-    /// One 10 ms step and twenty 0.5 ms steps are the same arithmetic.
-    #[test]
-    fn communication_step_is_a_loop_of_internal_steps() {
-        let mut a = Plant::new(H, [0.0; 3]);
-        let mut b = a.clone();
-        a.advance([1.0, 2.0, 3.0], a.steps_for(0.01).unwrap());
-        for _ in 0..20 {
-            b.advance([1.0, 2.0, 3.0], 1);
-        }
-        assert_eq!(a, b);
-    }
-
-    #[test]
-    fn step_sizes_must_be_multiples() {
-        let p = Plant::new(H, [0.0; 3]);
-        assert_eq!(p.steps_for(0.0015).unwrap(), 3);
-        assert_eq!(p.steps_for(0.0005).unwrap(), 1);
-        let e = p.steps_for(0.0007).unwrap_err();
-        assert!(e.contains("not an integer multiple"), "{e}");
-        assert!(p.steps_for(0.0001).is_err());
-    }
-
-    #[test]
-    fn state_round_trip() {
-        let mut p = Plant::new(H, [0.0; 3]);
-        p.advance([1.0, -1.0, 0.5], 37);
-        let mut q = Plant::new(H, [0.0; 3]);
-        q.set_state(&p.state()).unwrap();
-        assert_eq!(p, q);
-        assert!(q.set_state(&[0.0; 5]).is_err());
-    }
-
-    /// Long-run check against physics: after the modes settle, a unit torque
-    /// accelerates the axis at the rigid-body gain b0/a2 (final-value theorem on
-    /// s² G(s)). The slowest mode decays with time constant 0.138 s (poles
-    /// −7.26 ± 168.4j of B.1), so 8 s leaves e^-58 of it.
-    #[test]
-    fn long_run_acceleration_is_rigid_body_gain() {
-        let mut p = Plant::new(H, [0.0; 3]);
-        let dt = 0.1;
-        p.advance([1.0; 3], 16000);
-        let v1 = p.velocities();
-        p.advance([1.0; 3], (dt / H) as u64);
-        let v2 = p.velocities();
-        for (i, g) in [G1, G2, G3].iter().enumerate() {
-            let a = (v2[i] - v1[i]) / dt;
-            assert!(
-                (a / g.rigid_body_gain() - 1.0).abs() < 1e-9,
-                "axis {}: {a}",
-                i + 1
-            );
+        match &self.model {
+            Model::Linear(p) => p.is_finite(),
+            Model::RigidBody(p) => p.is_finite(),
         }
     }
 }

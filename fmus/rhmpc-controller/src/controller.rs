@@ -16,11 +16,17 @@
 //! feedback alone. w falls to 0 while the rhythm is flagged irregular or the
 //! confidence is below its threshold, and rises back to 1 when it is
 //! regular again, each over `fade_time`.
+//!
+//! With compensation on, the torque also carries C(θ, θ̇)θ̇ + N(θ) and the
+//! friction of (5.1) for the rigid-body arm ([`Compensation`]); the observer
+//! is fed the torque
+//! less that part, the part that drives the linear model it was designed on.
 
 use armc_phantom::transfer_function::AXES;
 use nalgebra::DVector;
 
 use crate::baselines::{Pd, PolePlacement};
+use crate::compensation::{Compensation, CompensationSettings};
 use crate::observer::Observer;
 use crate::reduction::ReducedAxis;
 use crate::rhmpc::{Rhmpc, Scratch, Terminal, Weights};
@@ -78,6 +84,9 @@ pub struct Settings {
     pub confidence_threshold: f64,
     /// Time to fade fully out or in (s).
     pub fade_time: f64,
+    /// Add the rigid-body compensation of (5.1) for the rigid-body arm, with
+    /// these friction levels and velocity band.
+    pub compensation: Option<CompensationSettings>,
 }
 
 #[derive(Clone, Debug)]
@@ -97,6 +106,8 @@ struct Axis {
     torque: f64,
     /// Its feedback and feedforward parts (before saturation).
     parts: (f64, f64),
+    /// Its gravity and Coriolis compensation part.
+    compensation: f64,
 }
 
 /// What one step reads.
@@ -114,6 +125,14 @@ pub struct Inputs<'a> {
     pub confidence: f64,
 }
 
+/// The reference of axis `i` at sample m after the input time:
+/// r = w (y_est[m] + b) + (1 − w) y (the last y_est beyond the inputs).
+fn reference(inp: &Inputs<'_>, i: usize, w: f64, m: usize) -> f64 {
+    let yest = inp.y_est[i];
+    let v = yest.get(m).or(yest.last()).copied().unwrap_or(0.0);
+    w * (v + inp.breathing[i]) + (1.0 - w) * inp.position[i]
+}
+
 /// The controller of the three axes.
 #[derive(Clone, Debug)]
 pub struct Controller {
@@ -121,6 +140,7 @@ pub struct Controller {
     axes: Vec<Axis>,
     weight: f64,
     reference: Vec<f64>,
+    compensation: Option<Compensation>,
 }
 
 impl Controller {
@@ -160,6 +180,7 @@ impl Controller {
                 observer,
                 limit: a.torque_limit,
                 torque: 0.0,
+                compensation: 0.0,
                 parts: (0.0, 0.0),
             });
         }
@@ -167,6 +188,7 @@ impl Controller {
             reference: vec![0.0; s.horizon + 1],
             axes,
             weight: 1.0,
+            compensation: s.compensation.map(|c| Compensation::new(s.fs, c)),
             s,
         })
     }
@@ -182,8 +204,9 @@ impl Controller {
     }
 
     /// One control step: takes y[k] and the reference, and sets the torque
-    /// for the next step.
-    pub fn step(&mut self, inp: &Inputs<'_>) {
+    /// for the next step; fails only where the compensation finds no joint
+    /// angles for the measured position.
+    pub fn step(&mut self, inp: &Inputs<'_>) -> Result<(), String> {
         let h = 1.0 / self.s.fs;
         let target = if inp.irregular || inp.confidence < self.s.confidence_threshold {
             0.0
@@ -197,16 +220,21 @@ impl Controller {
             (self.weight - rate).max(0.0)
         };
         let w = self.weight;
+        let comp = match &mut self.compensation {
+            Some(c) => {
+                // The intended velocity over the next step, from the reference.
+                let v = [0, 1, 2].map(|i| (reference(inp, i, w, 2) - reference(inp, i, w, 1)) / h);
+                c.torque(inp.position, v)?
+            }
+            None => [0.0; 3],
+        };
         for (i, ax) in self.axes.iter_mut().enumerate() {
             let y = inp.position[i];
-            // x̄[k+1] from y[k] and the torque applied over step k   (A.3)
-            ax.observer.step(&ax.model, y, ax.torque);
+            // x̄[k+1] from y[k] and the torque applied over step k   (A.3),
+            // less what compensated the rigid-body terms
+            ax.observer.step(&ax.model, y, ax.torque - ax.compensation);
             let x = &ax.observer.state;
-            let ref_at = |m: usize| {
-                let yest = inp.y_est[i];
-                let v = yest.get(m).or(yest.last()).copied().unwrap_or(0.0);
-                w * (v + inp.breathing[i]) + (1.0 - w) * y
-            };
+            let ref_at = |m: usize| reference(inp, i, w, m);
             ax.parts = match &mut ax.law {
                 LawState::Rhmpc(c, scratch) => {
                     // The reference over k + 1 … k + 1 + T: the inputs are
@@ -223,9 +251,11 @@ impl Controller {
                     (pp.control(ref_at(1), x) - ff, ff)
                 }
             };
-            let u = ax.parts.0 + ax.parts.1;
+            let u = ax.parts.0 + ax.parts.1 + comp[i];
             ax.torque = u.clamp(-ax.limit, ax.limit);
+            ax.compensation = comp[i];
         }
+        Ok(())
     }
 
     /// The torque applied over the next step, axis `i`.
@@ -236,6 +266,11 @@ impl Controller {
     /// Feedback and feedforward parts of it, before saturation.
     pub fn parts(&self, i: usize) -> (f64, f64) {
         self.axes[i].parts
+    }
+
+    /// Its gravity and Coriolis compensation part (0 without compensation).
+    pub fn compensation(&self, i: usize) -> f64 {
+        self.axes[i].compensation
     }
 
     /// The observer's state of axis `i`.
@@ -253,34 +288,42 @@ impl Controller {
         &self.s
     }
 
-    /// The numbers that make the state: per axis torque, parts and the
-    /// observer state, then w.
+    /// The numbers that make the state: per axis torque, parts, compensation
+    /// and the observer state, then w, then the compensation's last joint
+    /// angles (NaN before the first step).
     pub fn state_values(&self) -> Vec<f64> {
         let mut v = Vec::new();
         for ax in &self.axes {
-            v.extend([ax.torque, ax.parts.0, ax.parts.1]);
+            v.extend([ax.torque, ax.parts.0, ax.parts.1, ax.compensation]);
             v.extend(ax.observer.state.iter());
         }
         v.push(self.weight);
+        let previous = self.compensation.as_ref().and_then(Compensation::previous);
+        v.extend(previous.unwrap_or([f64::NAN; 3]));
         v
     }
 
     /// Restores what [`Controller::state_values`] gave.
     pub fn restore(&mut self, v: &[f64]) -> Result<(), String> {
-        let per = 3 + 4;
-        if v.len() != 3 * per + 1 {
+        let per = 4 + 4;
+        if v.len() != 3 * per + 4 {
             return Err(format!(
                 "{} state values, expected {}",
                 v.len(),
-                3 * per + 1
+                3 * per + 4
             ));
         }
         for (ax, c) in self.axes.iter_mut().zip(v.chunks(per)) {
             ax.torque = c[0];
             ax.parts = (c[1], c[2]);
-            ax.observer.state.copy_from_slice(&c[3..per]);
+            ax.compensation = c[3];
+            ax.observer.state.copy_from_slice(&c[4..per]);
         }
         self.weight = v[3 * per].clamp(0.0, 1.0);
+        if let Some(c) = &mut self.compensation {
+            let q = [v[3 * per + 1], v[3 * per + 2], v[3 * per + 3]];
+            c.set_previous(q.iter().all(|x| x.is_finite()).then_some(q));
+        }
         Ok(())
     }
 }

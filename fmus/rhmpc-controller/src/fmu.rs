@@ -14,6 +14,7 @@ use armc_fmi2::{
     StateReader, StateWriter, StepError, Values,
 };
 
+use crate::compensation::CompensationSettings;
 use crate::controller::{AxisSettings, Controller, Inputs, Law, Settings};
 use crate::rhmpc::{Terminal, Weights};
 
@@ -34,6 +35,16 @@ const FEEDFORWARD: [RealRef; 3] = [
     vr::TORQUEFEEDFORWARD1,
     vr::TORQUEFEEDFORWARD2,
     vr::TORQUEFEEDFORWARD3,
+];
+const COMPENSATION: [RealRef; 3] = [
+    vr::TORQUECOMPENSATION1,
+    vr::TORQUECOMPENSATION2,
+    vr::TORQUECOMPENSATION3,
+];
+const FRICTION: [RealRef; 3] = [
+    vr::FRICTIONCOMPENSATION1,
+    vr::FRICTIONCOMPENSATION2,
+    vr::FRICTIONCOMPENSATION3,
 ];
 const STATE: [RealRef; 3] = [
     vr::STATEESTIMATE1_1,
@@ -105,11 +116,15 @@ fn settings(v: &Values) -> Result<Settings, String> {
         axes,
         confidence_threshold: v[vr::CONFIDENCETHRESHOLD],
         fade_time: v[vr::FADETIME],
+        compensation: v[vr::RIGIDBODYCOMPENSATION].then(|| CompensationSettings {
+            friction: FRICTION.map(|r| v[r]),
+            friction_velocity: v[vr::FRICTIONVELOCITY],
+        }),
     })
 }
 
 impl Model for RhmpcControllerFmu {
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION
@@ -139,6 +154,7 @@ impl Model for RhmpcControllerFmu {
             let (fb, ff) = c.parts(i);
             v[FEEDBACK[i]] = fb;
             v[FEEDFORWARD[i]] = ff;
+            v[COMPENSATION[i]] = c.compensation(i);
             for (j, x) in c.state(i).iter().enumerate() {
                 v[RealRef(STATE[i].0 + j as u32)] = *x;
             }
@@ -179,7 +195,7 @@ impl Model for RhmpcControllerFmu {
             c.start(position);
         }
         for _ in 0..n {
-            c.step(&inputs);
+            c.step(&inputs).map_err(StepError::Failed)?;
         }
         self.samples += n;
         self.calculate_values(v);
