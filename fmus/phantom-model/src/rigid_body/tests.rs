@@ -138,6 +138,7 @@ fn free_run(h: f64, t_end: f64) -> (ArmState, f64) {
 fn energy_drift_of_the_free_arm() {
     let (_, d1) = free_run(0.0005, 10.0);
     let (_, d2) = free_run(0.00025, 10.0);
+    eprintln!("relative energy drift over 10 s: {d1:e} at 0.5 ms, {d2:e} at 0.25 ms");
     assert!(
         d1 < 2e-8,
         "relative energy drift {d1:e} over 10 s at 0.5 ms"
@@ -155,6 +156,7 @@ fn integrator_converges_with_order_four() {
         (s.q - reference.q).amax()
     };
     let (e1, e2, e3) = (err(0.004), err(0.002), err(0.001));
+    eprintln!("joint-angle error after 1 s: {e1:e} (4 ms), {e2:e} (2 ms), {e3:e} (1 ms) rad");
     for (a, b) in [(e1, e2), (e2, e3)] {
         let order = (a / b).log2();
         assert!(
