@@ -1,7 +1,7 @@
 """Every packaged FMU, checked by an independent tool (fmpy): the archive and
 its model description validate, the binary exports exactly the 34 FMI 2.0 CS
 functions, the default experiment runs as Co-Simulation, and the packaging is
-reproducible."""
+reproducible, and a serialized FMU state replays the run bitwise."""
 
 import hashlib
 import os
@@ -80,3 +80,52 @@ def test_packaging_is_reproducible(fmu):
         )
         again = pathlib.Path(d) / fmu.name
         assert hashlib.sha256(again.read_bytes()).hexdigest() == hashlib.sha256(fmu.read_bytes()).hexdigest()
+
+
+def test_serialized_state_replays_the_run_bitwise(fmu):
+    """fmi2GetFMUstate / Serialize / DeSerialize / SetFMUstate through fmpy:
+    after restoring a state saved mid-run, the same inputs give bitwise the
+    same outputs (FMI 2.0, 2.1.8), noise and every internal state included.
+    Every continuous Real input is driven by a slow sine."""
+    import math
+    import shutil
+
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(fmu))
+    h = float(md.defaultExperiment.stepSize or 1e-3)
+    inputs = [v.valueReference for v in md.modelVariables
+              if v.causality == "input" and v.type == "Real" and v.variability == "continuous"]
+    outputs = [v.valueReference for v in md.modelVariables
+               if v.causality == "output" and v.type == "Real"]
+    unzipped = extract(str(fmu))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="state")
+    try:
+        slave.instantiate()
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+
+        def run(k0, n):
+            got = []
+            for k in range(k0, k0 + n):
+                if inputs:
+                    slave.setReal(inputs, [0.3 * math.sin(0.01 * k + i) for i in range(len(inputs))])
+                slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+                got.append(tuple(slave.getReal(outputs)) if outputs else ())
+            return got
+
+        run(0, 50)
+        state = slave.getFMUstate()
+        blob = slave.serializeFMUstate(state)
+        first = run(50, 50)
+        slave.setFMUstate(slave.deSerializeFMUstate(blob))
+        again = run(50, 50)
+        assert [tuple(map(float.hex, o)) for o in again] == [tuple(map(float.hex, o)) for o in first]
+        slave.freeFMUstate(state)
+        slave.terminate()
+    finally:
+        slave.freeInstance()
+        shutil.rmtree(unzipped, ignore_errors=True)

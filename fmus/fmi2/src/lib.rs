@@ -16,6 +16,7 @@ pub mod ffi;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod rng;
 pub mod sampling;
 pub mod state_bytes;
 pub mod state_machine;

@@ -18,6 +18,6 @@ pub mod generator;
 pub mod interpolate;
 pub mod motion;
 pub mod replay;
-pub mod rng;
+pub use armc_fmi2::rng;
 pub mod spectrum;
 pub mod stats;

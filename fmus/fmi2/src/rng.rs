@@ -1,5 +1,5 @@
-//! A small seeded generator (xoshiro256**, Blackman and Vigna 2018, seeded by
-//! SplitMix64), so that the same seed gives bitwise the same motion on every
+//! The models' seeded randomness: xoshiro256** (Blackman and Vigna 2018, seeded by
+//! SplitMix64), so that the same seed gives bitwise the same output on every
 //! platform and in every version of any dependency.
 
 /// xoshiro256** state.
@@ -22,6 +22,16 @@ impl Rng {
         Rng {
             s: [next(), next(), next(), next()],
         }
+    }
+
+    /// The generator's state (to save it).
+    pub fn state(&self) -> [u64; 4] {
+        self.s
+    }
+
+    /// A generator in a saved state.
+    pub fn from_state(s: [u64; 4]) -> Rng {
+        Rng { s }
     }
 
     /// The next 64 random bits.
