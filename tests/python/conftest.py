@@ -49,3 +49,45 @@ def read_212(path, n, channels=2):
     s[0::2], s[1::2] = s0, s1
     s[s >= 2048] -= 4096
     return s.reshape(-1, channels)
+
+
+class initialised_slave:
+    """fmpy's FMU2Slave of `path`, instantiated, set up at t = 0, with the
+    `start` values set in Initialization mode (str -> String, bool ->
+    Boolean, else Real) and initialised; freed and its extraction removed on
+    exit. Yields (slave, model description, value references by name)."""
+
+    def __init__(self, path, name, start=None):
+        self.path, self.name, self.start = str(path), name, start or {}
+
+    def __enter__(self):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+
+        md = read_model_description(self.path)
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.unzipped = extract(self.path)
+        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=self.unzipped,
+                               modelIdentifier=md.coSimulation.modelIdentifier,
+                               instanceName=self.name)
+        self.slave.instantiate()
+        self.slave.setupExperiment(startTime=0.0)
+        self.slave.enterInitializationMode()
+        for name, value in self.start.items():
+            if isinstance(value, str):
+                self.slave.setString([vr[name]], [value])
+            elif isinstance(value, bool):
+                self.slave.setBoolean([vr[name]], [value])
+            else:
+                self.slave.setReal([vr[name]], [value])
+        self.slave.exitInitializationMode()
+        return self.slave, md, vr
+
+    def __exit__(self, *exc):
+        import shutil
+
+        try:
+            self.slave.freeInstance()
+        finally:
+            shutil.rmtree(self.unzipped, ignore_errors=True)
+        return False

@@ -14,7 +14,7 @@ import fmpy
 from fmpy.validation import validate_fmu
 from fmpy.model_description import read_model_description
 
-from conftest import ROOT, source_root
+from conftest import ROOT, initialised_slave, source_root
 
 # FMI 2.0 standard, section 2.1 and 4.2: the common and Co-Simulation functions.
 FMI2_CS_FUNCTIONS = {
@@ -88,10 +88,6 @@ def test_serialized_state_replays_the_run_bitwise(fmu):
     same outputs (FMI 2.0, 2.1.8), noise and every internal state included.
     Every continuous Real input is driven by a slow sine."""
     import math
-    import shutil
-
-    from fmpy import extract
-    from fmpy.fmi2 import FMU2Slave
 
     md = read_model_description(str(fmu))
     h = float(md.defaultExperiment.stepSize or 1e-3)
@@ -99,14 +95,7 @@ def test_serialized_state_replays_the_run_bitwise(fmu):
               if v.causality == "input" and v.type == "Real" and v.variability == "continuous"]
     outputs = [v.valueReference for v in md.modelVariables
                if v.causality == "output" and v.type == "Real"]
-    unzipped = extract(str(fmu))
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="state")
-    try:
-        slave.instantiate()
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
-        slave.exitInitializationMode()
+    with initialised_slave(fmu, "state") as (slave, _, _):
 
         def run(k0, n):
             got = []
@@ -126,6 +115,3 @@ def test_serialized_state_replays_the_run_bitwise(fmu):
         assert [tuple(map(float.hex, o)) for o in again] == [tuple(map(float.hex, o)) for o in first]
         slave.freeFMUstate(state)
         slave.terminate()
-    finally:
-        slave.freeInstance()
-        shutil.rmtree(unzipped, ignore_errors=True)

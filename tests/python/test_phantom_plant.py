@@ -14,7 +14,7 @@ from scipy import signal
 
 import fmpy
 
-from conftest import fmu_path
+from conftest import fmu_path, initialised_slave
 
 H = 5e-4  # the default internal step, the dissertation's 0.5 ms sampling time
 
@@ -87,29 +87,7 @@ def test_initial_position_is_a_rest_position():
 def run_steps(steps, torque, start=None, outputs=("position1", "position2", "position3")):
     """Drives the FMU through fmpy's FMU2Slave with the given communication
     steps (as any master may send them); the outputs after each step."""
-    import shutil
-
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    path = str(fmu_path("PhantomPlant"))
-    md = read_model_description(path)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    unzipped = extract(path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="steps")
-    try:
-        fmu.instantiate()
-        fmu.setupExperiment(startTime=0.0)
-        fmu.enterInitializationMode()
-        for name, value in (start or {}).items():
-            if isinstance(value, str):
-                fmu.setString([vr[name]], [value])
-            elif isinstance(value, bool):
-                fmu.setBoolean([vr[name]], [value])
-            else:
-                fmu.setReal([vr[name]], [value])
-        fmu.exitInitializationMode()
+    with initialised_slave(fmu_path("PhantomPlant"), "steps", start) as (fmu, _, vr):
         t, out = 0.0, []
         tv = [vr[f"torque{i}"] for i in (1, 2, 3)]
         ov = [vr[n] for n in outputs]
@@ -119,9 +97,6 @@ def run_steps(steps, torque, start=None, outputs=("position1", "position2", "pos
             t += h
             out.append(fmu.getReal(ov))
         fmu.terminate()
-    finally:
-        fmu.freeInstance()
-        shutil.rmtree(unzipped, ignore_errors=True)
     return np.array(out)
 
 
