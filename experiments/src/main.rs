@@ -7,12 +7,16 @@
 //!   data and on MIT-BIH-driven replays, scored against HeartMotion's
 //!   noise-free preview; with `--sweep`, the Fig 5.1 grid of p against T for
 //!   the constant mode, as a CSV and a heat map.
-
-mod heatmap;
-mod prediction;
+//! - `ecg-bench`: an ECG detector FMU on each record of a WFDB database,
+//!   scored beat by beat (EC57).
+//! - `closed-loop`: the whole loop per case (Tables 5.4, A.1, A.2 and the
+//!   MIT-BIH arrhythmia runs), `tables.md` with the thesis's figures beside
+//!   ours, and the RHMPC-ECG run's figures.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use armc_experiments::{closed_loop, ecg_bench, prediction};
 
 use clap::{Parser, Subcommand};
 
@@ -27,12 +31,67 @@ struct Cli {
 enum Command {
     /// The ReferenceEstimator's prediction benchmark.
     PredictBench(prediction::Options),
+    /// The closed-loop experiments and their tables.
+    ClosedLoop(closed_loop::Options),
+    /// Run an ECG detector FMU on each record of a WFDB database and score it beat by beat (EC57)
+    EcgBench(EcgBenchArgs),
+}
+
+#[derive(clap::Args)]
+struct EcgBenchArgs {
+    /// The database directory (.hea, .dat and annotation files)
+    #[arg(long)]
+    db: PathBuf,
+    /// Records to run (default: every .hea in --db)
+    #[arg(long, num_args = 1..)]
+    records: Vec<String>,
+    /// Output directory: <record>.txt, score.json
+    #[arg(long, default_value = "out/ecg-bench")]
+    out: PathBuf,
+    /// The detector system: a component `ecg` with the EcgDetector interface
+    #[arg(long, default_value = "systems/ecg_bench.ssd")]
+    system: PathBuf,
+    /// Score QRS, T and P peaks against a delineation (LUDB): channel and annotator `ii`
+    #[arg(long)]
+    waves: bool,
+    /// Input channel, by index or description (default 0, with --waves ii)
+    #[arg(long)]
+    channel: Option<String>,
+    /// Annotation file extension (default atr, with --waves the channel)
+    #[arg(long)]
+    annotator: Option<String>,
+    /// Records run in parallel
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
+    /// Score DIR/<record>.txt (`<peak sample> <decision sample>` lines) instead of running the system
+    #[arg(long, value_name = "DIR")]
+    detections: Option<PathBuf>,
+}
+
+fn ecg_bench(a: EcgBenchArgs) -> Result<(), String> {
+    let spec = armc_master::load(&a.system).map_err(|e| e.to_string())?;
+    let o = ecg_bench::BenchOptions {
+        db: a.db,
+        records: a.records,
+        out: a.out.clone(),
+        waves: a.waves,
+        channel: a.channel,
+        annotator: a.annotator,
+        jobs: a.jobs,
+        detections: a.detections,
+    };
+    let report = ecg_bench::bench(&spec, &o).map_err(|e| e.to_string())?;
+    print!("{}", ecg_bench::tables(&report, a.waves));
+    println!("{}", a.out.join("score.json").display());
+    Ok(())
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::PredictBench(o) => prediction::bench(&o),
+        Command::ClosedLoop(o) => closed_loop::experiments(&o),
+        Command::EcgBench(a) => ecg_bench(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -41,9 +100,4 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
-}
-
-/// The workspace root (for the default system and data paths).
-pub fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }

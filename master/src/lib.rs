@@ -8,7 +8,6 @@
 //! FMI call and the simulation time, keeping the results written so far.
 
 pub mod component;
-pub mod ecg_bench;
 pub mod error;
 pub mod file_inputs;
 pub mod fmu_log;

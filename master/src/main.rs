@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use armc_master::plan::Mode;
 use armc_master::simulation::{Assignment, RunOptions};
 use armc_master::sweep::{self, Axis};
-use armc_master::{MasterError, ecg_bench, info, plot, ssp};
+use armc_master::{MasterError, info, plot, ssp};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 #[derive(Parser)]
@@ -79,36 +79,6 @@ enum Command {
         /// Output directory
         #[arg(long, default_value = "out/sweep")]
         out: PathBuf,
-    },
-    /// Run an ECG detector FMU on each record of a WFDB database and score it beat by beat (EC57)
-    EcgBench {
-        /// The database directory (.hea, .dat and annotation files)
-        #[arg(long)]
-        db: PathBuf,
-        /// Records to run (default: every .hea in --db)
-        #[arg(long, num_args = 1..)]
-        records: Vec<String>,
-        /// Output directory: <record>.txt, score.json
-        #[arg(long, default_value = "out/ecg-bench")]
-        out: PathBuf,
-        /// The detector system: a component `ecg` with the EcgDetector interface
-        #[arg(long, default_value = "systems/ecg_bench.ssd")]
-        system: PathBuf,
-        /// Score QRS, T and P peaks against a delineation (LUDB): channel and annotator `ii`
-        #[arg(long)]
-        waves: bool,
-        /// Input channel, by index or description (default 0, with --waves ii)
-        #[arg(long)]
-        channel: Option<String>,
-        /// Annotation file extension (default atr, with --waves the channel)
-        #[arg(long)]
-        annotator: Option<String>,
-        /// Records run in parallel
-        #[arg(long, default_value_t = 2)]
-        jobs: usize,
-        /// Score DIR/<record>.txt (`<peak sample> <decision sample>` lines) instead of running the system
-        #[arg(long, value_name = "DIR")]
-        detections: Option<PathBuf>,
     },
     /// Print a summary of an FMU's model description
     Info {
@@ -213,33 +183,6 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             } else {
                 ExitCode::from(3)
             })
-        }
-        Command::EcgBench {
-            db,
-            records,
-            out,
-            system,
-            waves,
-            channel,
-            annotator,
-            jobs,
-            detections,
-        } => {
-            let spec = ssp::load(&system)?;
-            let o = ecg_bench::BenchOptions {
-                db,
-                records,
-                out: out.clone(),
-                waves,
-                channel,
-                annotator,
-                jobs,
-                detections,
-            };
-            let report = ecg_bench::bench(&spec, &o)?;
-            print!("{}", ecg_bench::tables(&report, waves));
-            println!("{}", out.join("score.json").display());
-            Ok(ExitCode::SUCCESS)
         }
         Command::Info { fmu } => {
             print!("{}", info::info(&fmu)?);

@@ -1,7 +1,7 @@
 """EcgDetector run by fmpy's FMU2Slave (an independent master) on MIT-BIH
 record 119, decoded here from its format-212 bytes, against the record's
 reference annotations (119.atr, read here from the MIT annotation format) and
-against `armc ecg-bench`'s detections of the same record."""
+against `armc-experiments ecg-bench`'s detections of the same record."""
 
 import shutil
 import subprocess
@@ -97,7 +97,7 @@ def test_mitdb_119_through_fmpy(tmp_path):
 
     # The Rust master's bench gives the same decisions for these 2 minutes.
     out = tmp_path / "bench"
-    subprocess.run([str(TARGET / "release" / "armc"), "ecg-bench", "--db", str(hea.parent),
+    subprocess.run([str(TARGET / "release" / "armc-experiments"), "ecg-bench", "--db", str(hea.parent),
                     "--records", "119", "--out", str(out),
                     "--system", str(ROOT / "systems" / "ecg_bench.ssd")],
                    check=True, capture_output=True)

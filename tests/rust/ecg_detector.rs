@@ -1,5 +1,5 @@
 //! The EcgDetector FMU (dist/fmus, built by build-scripts/build-fmus) through
-//! the master's `ecg-bench` on real recordings (../shared/data, or
+//! `armc-experiments ecg-bench` on real recordings (../shared/data, or
 //! $ARMC_DATA_DIR): the FMU gives the plain-Rust detector's decisions sample
 //! for sample, its scores are counted against the databases' reference
 //! annotations, and the scorer itself is checked on edited references. And
@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use armc_master::ecg_bench::{self, BenchOptions};
+use armc_experiments::ecg_bench::{self, BenchOptions};
 use armc_wfdb::score::Detection;
 use ecg_detector::detector::{DetectorSettings, EcgDetector};
 use ecg_detector::waves::Kind;

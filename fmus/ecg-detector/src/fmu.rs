@@ -4,7 +4,7 @@
 //! The input is sampled at `sampleRate`: a communication step from t to t + h
 //! takes the samples n with t ≤ t₀ + n / sampleRate < t + h, each with the
 //! input value held over the step. With h = 1 / sampleRate (the usual set-up,
-//! and `armc ecg-bench`'s) every step takes exactly one sample. Times are in
+//! and `armc-experiments ecg-bench`'s) every step takes exactly one sample. Times are in
 //! the master's time, t₀ being the start time.
 
 use armc_fmi2::{

@@ -12,9 +12,9 @@
 //! / Fig 3.2 with its irregularity flag and confidence; [`period`], the heart
 //! period from each wave type (section 4.4); [`detector`], all of them
 //! together. [`fmu`] declares the FMU. Scoring (EC57 / bxb) is in
-//! `armc_wfdb::score`, the benchmark is `armc ecg-bench`.
+//! `armc_wfdb::score`, the benchmark is `armc-experiments ecg-bench`.
 //!
-//! Measured through the FMU and the master (`armc ecg-bench`):
+//! Measured through the FMU and the master (`armc-experiments ecg-bench`):
 //!
 //! - MIT-BIH DS1 (22 records, 51,021 beats, whole records): Se 99.81 %,
 //!   +P 99.87 %, DER 0.31 % (Bahoura's errors on these records: about

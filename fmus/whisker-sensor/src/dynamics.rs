@@ -133,6 +133,32 @@ mod tests {
         }
     }
 
+    /// The default lateral dynamics (25 Hz, ζ = 0.02) against 6.5's
+    /// measurements: at most 3° of phase lag over 0.1-12 Hz (design 1) and
+    /// 0.1-15 Hz (design 2), at least 1° from 10 Hz, and a gain that has
+    /// started to rise by 10 Hz (the "start of a resonant peak") — from the
+    /// analytic response 1 / (1 − r² + 2jζr). (A resonance *at* 10 Hz would
+    /// lag 90° there: the measured phase rules it out for the sensor itself,
+    /// which 6.5 attributes to the test setup.)
+    #[test]
+    fn default_dynamics_match_the_measured_phase() {
+        let (fn_, zeta) = (25.0_f64, 0.02);
+        let lag = |f: f64| {
+            let r = f / fn_;
+            (2.0 * zeta * r).atan2(1.0 - r * r).to_degrees()
+        };
+        let gain = |f: f64| {
+            let r = f / fn_;
+            1.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt()
+        };
+        for k in 1..=150 {
+            let f = 0.1 * k as f64;
+            assert!(lag(f) <= 3.0, "{f} Hz: {}°", lag(f));
+        }
+        assert!(lag(10.0) >= 1.0 && lag(12.0) >= 1.0);
+        assert!(gain(10.0) > 1.1 && gain(10.0) < 1.25, "{}", gain(10.0));
+    }
+
     #[test]
     fn first_order_and_play() {
         let mut f = FirstOrder::new(7000.0, 0.0);

@@ -22,10 +22,10 @@ use std::path::{Path, PathBuf};
 use armc_wfdb::score::{self, Detection, Score};
 use serde::Serialize;
 
-use crate::error::MasterError;
-use crate::parallel;
-use crate::simulation::{self, Assignment, RunOptions};
-use crate::ssp::SystemSpec;
+use armc_master::MasterError;
+use armc_master::parallel;
+use armc_master::simulation::{self, Assignment, RunOptions};
+use armc_master::ssp::SystemSpec;
 
 /// The component the bench drives.
 pub const COMPONENT: &str = "ecg";

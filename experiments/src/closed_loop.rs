@@ -1,0 +1,582 @@
+//! The closed-loop experiments: the whole ARMC loop (`systems/armc_loop.ssd`:
+//! HeartMotion → EcgDetector → ReferenceEstimator → RhmpcController →
+//! PhantomPlant at 2 kHz) per case, scored as the dissertation scores them,
+//! with its simulation figures beside ours (Tables 5.4, A.1, A.2).
+//!
+//! Each run lasts the warm-up plus 56 s. The loop starts in the safe mode and
+//! hands over to the feedforward once the ECG's confidence is established (a
+//! few beats), so scoring starts after the warm-up: the "10 s" columns score
+//! the first 10 s after it, the "56 s" columns all 56 s (the thesis's first
+//! 10 s segment and its 56 s record). `--quick` runs only the 10 s.
+//!
+//! Metrics (5.2): the 3-D end-effector-minus-heart RMS and maximum error (mm),
+//! the heart being HeartMotion's noise-free breathing + heartbeat, and the RMS
+//! control effort sqrt(mean Σ_axes u²) (N·mm). For the arrhythmia runs also
+//! the RMS error while the rhythm is flagged or the safe mode holds, the
+//! largest |torque| against its limit, and the longest time from a rising
+//! irregularity flag to the safe mode.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use armc_master::simulation::Assignment;
+use armc_master::{RunOptions, SystemSpec, parallel, plot};
+
+const AXES: [&str; 3] = ["X", "Y", "Z"];
+/// The controller's default torque limits (N·mm).
+const TORQUE_LIMIT: [f64; 3] = [1700.0, 1400.0, 1400.0];
+
+/// `armc-experiments closed-loop` options.
+#[derive(clap::Args, Clone, Debug)]
+pub struct Options {
+    /// The system (default: systems/armc_loop.ssd).
+    #[arg(long)]
+    system: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long, default_value = "out/experiments")]
+    out: PathBuf,
+    /// The 10 s cases only (for CI).
+    #[arg(long)]
+    quick: bool,
+    /// Only the cases whose name contains this.
+    #[arg(long)]
+    only: Option<String>,
+    /// Warm-up before scoring (s).
+    #[arg(long, default_value_t = 5.0)]
+    warmup: f64,
+    /// Parallel runs.
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
+    /// The data directory (default: $ARMC_DATA_DIR or ../shared/data).
+    #[arg(long)]
+    data: Option<PathBuf>,
+    /// Keep every run's results.csv (default: only the figure case's).
+    #[arg(long)]
+    keep: bool,
+    /// Extra `component.variable=value` for every run.
+    #[arg(long = "set")]
+    sets: Vec<String>,
+}
+
+/// The dissertation's simulation figures for a case: RMS error at 10 s and
+/// 56 s (mm), RMS effort at 10 s (N·mm).
+#[derive(Clone, Copy, Debug, Default)]
+struct Thesis {
+    rms10: Option<f64>,
+    rms56: Option<f64>,
+    effort10: Option<f64>,
+}
+
+/// One case.
+#[derive(Clone, Debug)]
+struct Case {
+    table: &'static str,
+    name: String,
+    sets: Vec<String>,
+    thesis: Thesis,
+    arrhythmia: bool,
+}
+
+/// What a run measured over one scoring window.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Metrics {
+    /// 3-D RMS error (mm).
+    pub rms: f64,
+    /// 3-D maximum error (mm).
+    pub max: f64,
+    /// RMS control effort (N·mm).
+    pub effort: f64,
+    /// RMS error while flagged or in the safe mode (mm), if any such sample.
+    pub flagged_rms: Option<f64>,
+    /// Largest |torque| over its limit.
+    pub torque_ratio: f64,
+    /// Longest time from a rising irregularity flag to the safe mode (s).
+    pub safe_latency: Option<f64>,
+    /// Fraction of the window in the safe mode.
+    pub safe_fraction: f64,
+}
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+fn s(v: &[&str]) -> Vec<String> {
+    v.iter().map(|x| x.to_string()).collect()
+}
+
+fn cases(o: &Options) -> Vec<Case> {
+    let rigid = ["plant.model=rigid_body", "ctrl.rigidBodyCompensation=true"];
+    let mut v = vec![
+        Case {
+            table: "5.4",
+            name: "RHMPC, exact reference".into(),
+            sets: s(&["est.mode=3"]),
+            thesis: Thesis {
+                rms10: Some(0.276),
+                rms56: Some(0.275),
+                effort10: Some(17.1),
+            },
+            arrhythmia: false,
+        },
+        Case {
+            table: "5.4",
+            name: "RHMPC, constant period (4.1)-(4.3)".into(),
+            sets: s(&["est.mode=0", "est.delayCompensation=false"]),
+            thesis: Thesis {
+                rms10: Some(0.640),
+                rms56: Some(0.656),
+                effort10: Some(22.5),
+            },
+            arrhythmia: false,
+        },
+        Case {
+            table: "5.4",
+            name: "RHMPC, ECG period (4.4)".into(),
+            sets: s(&["est.mode=1"]),
+            thesis: Thesis {
+                rms10: Some(0.491),
+                rms56: Some(0.503),
+                effort10: Some(19.4),
+            },
+            arrhythmia: false,
+        },
+        Case {
+            table: "5.4",
+            name: "RHMPC, adaptive template (ours)".into(),
+            sets: s(&["est.mode=2"]),
+            thesis: Thesis::default(),
+            arrhythmia: false,
+        },
+        Case {
+            table: "A.1",
+            name: "PD, exact reference".into(),
+            sets: s(&["est.mode=3", "ctrl.mode=1"]),
+            thesis: Thesis {
+                rms10: Some(0.443),
+                effort10: Some(104.8),
+                ..Thesis::default()
+            },
+            arrhythmia: false,
+        },
+        Case {
+            table: "A.1",
+            name: "pole placement, exact reference".into(),
+            sets: s(&["est.mode=3", "ctrl.mode=2"]),
+            thesis: Thesis {
+                rms10: Some(0.656),
+                effort10: Some(312.3),
+                ..Thesis::default()
+            },
+            arrhythmia: false,
+        },
+    ];
+    for (law, mode, est) in [("PD", "1", "3"), ("RHMPC-ECG", "0", "1")] {
+        for (label, payload) in [("bare", "0"), ("6.519 g payload", "0.006519")] {
+            let mut sets = s(&rigid);
+            sets.extend([
+                format!("ctrl.mode={mode}"),
+                format!("est.mode={est}"),
+                format!("plant.payloadMass={payload}"),
+            ]);
+            v.push(Case {
+                table: "A.2",
+                name: format!("{law}, rigid-body plant, {label}"),
+                sets,
+                thesis: Thesis::default(),
+                arrhythmia: false,
+            });
+        }
+    }
+    let data = o
+        .data
+        .clone()
+        .unwrap_or_else(|| armc_wfdb::data_dir(&crate::workspace_root()));
+    for r in ["119", "208"] {
+        let hea = data.join("mitdb-ds1").join(format!("{r}.hea"));
+        if !hea.is_file() {
+            eprintln!(
+                "closed-loop: SKIPPED the MIT-BIH {r} arrhythmia run: no {} (set ARMC_DATA_DIR or --data)",
+                hea.display()
+            );
+            continue;
+        }
+        v.push(Case {
+            table: "arrhythmia",
+            name: format!("RHMPC-ECG, MIT-BIH {r} replay"),
+            sets: vec![
+                "est.mode=1".into(),
+                format!("heart.replayFile={}", hea.display()),
+                "heart.ecgChannel=MLII".into(),
+                "est.bufferLength=4000".into(),
+                "est.periodMax=1.9".into(),
+            ],
+            thesis: Thesis::default(),
+            arrhythmia: true,
+        });
+    }
+    // The thesis's simulations have no safety switch: outside the arrhythmia
+    // runs the feedforward stays on whatever the confidence.
+    for c in v.iter_mut().filter(|c| !c.arrhythmia) {
+        c.sets.push("ctrl.confidenceThreshold=0".into());
+    }
+    if let Some(only) = &o.only {
+        v.retain(|c| c.name.contains(only.as_str()));
+    }
+    v
+}
+
+/// The columns a run records.
+fn recorded() -> Vec<String> {
+    let mut v = Vec::new();
+    for (i, a) in AXES.iter().enumerate() {
+        v.push(format!("heart.heartbeat{a}"));
+        v.push(format!("heart.breathing{a}"));
+        v.push(format!("plant.position{}", i + 1));
+        v.push(format!("ctrl.torque{}", i + 1));
+    }
+    v.push("ecg.irregular".into());
+    v.push("ctrl.safeMode".into());
+    v
+}
+
+/// The metrics of `results` over [t0, t1].
+pub fn metrics(results: &Path, t0: f64, t1: f64) -> Result<Metrics, String> {
+    let (time, c) = plot::read_columns(results, &recorded()).map_err(err)?;
+    let (mut e2, mut u2, mut max, mut n) = (0.0, 0.0, 0.0_f64, 0usize);
+    let (mut f2, mut nf, mut ratio, mut nsafe) = (0.0, 0usize, 0.0_f64, 0usize);
+    let (mut latency, mut flag_at): (Option<f64>, Option<f64>) = (None, None);
+    let mut was_flagged = false;
+    for (k, &t) in time.iter().enumerate() {
+        if t < t0 || t > t1 + 1e-9 {
+            continue;
+        }
+        let mut e = 0.0;
+        let mut u = 0.0;
+        for i in 0..3 {
+            let heart = c[4 * i][k] + c[4 * i + 1][k];
+            e += (c[4 * i + 2][k] - heart).powi(2);
+            u += c[4 * i + 3][k].powi(2);
+            ratio = ratio.max(c[4 * i + 3][k].abs() / TORQUE_LIMIT[i]);
+        }
+        let (flagged, safe) = (c[12][k] != 0.0, c[13][k] != 0.0);
+        if flagged && !was_flagged && flag_at.is_none() {
+            flag_at = Some(t);
+        }
+        if safe {
+            nsafe += 1;
+            if let Some(t_flag) = flag_at.take() {
+                latency = Some(latency.map_or(t - t_flag, |l: f64| l.max(t - t_flag)));
+            }
+        }
+        was_flagged = flagged;
+        if flagged || safe {
+            f2 += e;
+            nf += 1;
+        }
+        e2 += e;
+        u2 += u;
+        max = max.max(e.sqrt());
+        n += 1;
+    }
+    if n == 0 {
+        return Err(format!(
+            "{}: no sample in [{t0}, {t1}] s",
+            results.display()
+        ));
+    }
+    Ok(Metrics {
+        rms: (e2 / n as f64).sqrt(),
+        max,
+        effort: (u2 / n as f64).sqrt(),
+        flagged_rms: (nf > 0).then(|| (f2 / nf as f64).sqrt()),
+        torque_ratio: ratio,
+        safe_latency: latency,
+        safe_fraction: nsafe as f64 / n as f64,
+    })
+}
+
+/// A run's metrics over the 10 s and (unless quick) 56 s windows.
+#[derive(Clone, Copy, Debug)]
+struct Scored {
+    ten: Metrics,
+    all: Option<Metrics>,
+    wall: f64,
+    real_time_factor: f64,
+}
+
+fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result<Scored, String> {
+    let stop = o.warmup + if o.quick { 10.0 } else { 56.0 };
+    let mut opts = RunOptions::new(out);
+    opts.stop_time = Some(stop);
+    opts.record = Some(recorded());
+    opts.instance_suffix = out
+        .file_name()
+        .map(|s| format!("-{}", s.to_string_lossy()))
+        .unwrap_or_default();
+    opts.sets = case
+        .sets
+        .iter()
+        .chain(&o.sets)
+        .map(|s| Assignment::parse(s))
+        .collect::<Result<_, _>>()
+        .map_err(err)?;
+    let outcome = armc_master::run(system, &opts);
+    if let Some(e) = outcome.error {
+        return Err(format!("{}: {e}", out.display()));
+    }
+    let results = out.join("results.csv");
+    let ten = metrics(&results, o.warmup, o.warmup + 10.0)?;
+    let all = if o.quick {
+        None
+    } else {
+        Some(metrics(&results, o.warmup, stop)?)
+    };
+    Ok(Scored {
+        ten,
+        all,
+        wall: outcome.summary.wall_time_s,
+        real_time_factor: outcome.summary.real_time_factor,
+    })
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |x| format!("{x:.digits$}"))
+}
+
+/// Writes `figures/<axis>.png` for a run: heart and end effector, error,
+/// torque, over the scored time, from a derived CSV.
+fn figures(results: &Path, dir: &Path, t0: f64) -> Result<Vec<PathBuf>, String> {
+    let (time, c) = plot::read_columns(results, &recorded()).map_err(err)?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut written = Vec::new();
+    for (i, a) in AXES.iter().enumerate() {
+        let mut csv =
+            String::from("time,heart (mm),end effector (mm),error (mm),torque / 10 (N.mm)\n");
+        for (k, &t) in time.iter().enumerate() {
+            if t < t0 || t > t0 + 2.0 {
+                continue;
+            }
+            let heart = c[4 * i][k] + c[4 * i + 1][k];
+            let y = c[4 * i + 2][k];
+            let _ = writeln!(
+                csv,
+                "{t},{heart},{y},{},{}",
+                y - heart,
+                c[4 * i + 3][k] / 10.0
+            );
+        }
+        let data = dir.join(format!("axis{}.csv", i + 1));
+        std::fs::write(&data, csv).map_err(|e| format!("{}: {e}", data.display()))?;
+        let png = dir.join(format!("axis{}-{a}.png", i + 1));
+        let vars: Vec<String> = [
+            "heart (mm)",
+            "end effector (mm)",
+            "error (mm)",
+            "torque / 10 (N.mm)",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        plot::plot(&data, &vars, &png).map_err(err)?;
+        written.push(png);
+    }
+    Ok(written)
+}
+
+/// The name of the case the default run shows and draws.
+pub const FIGURE_CASE: &str = "RHMPC, ECG period (4.4)";
+
+/// `closed-loop`: every case, tables.md and the figures of the RHMPC-ECG run.
+pub fn experiments(o: &Options) -> Result<(), String> {
+    let root = crate::workspace_root();
+    let system_path = o
+        .system
+        .clone()
+        .unwrap_or_else(|| root.join("systems/armc_loop.ssd"));
+    let system = armc_master::load(&system_path).map_err(err)?;
+    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+    let cases = cases(o);
+    let total = cases.len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let scores = parallel::map(total, o.jobs, |i| {
+        let out = o.out.join(format!("case-{i:02}"));
+        let r = run_case(&system, &cases[i], o, &out);
+        let k = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+        eprintln!(
+            "closed-loop [{k}/{total}] {}: {}",
+            cases[i].name,
+            match &r {
+                Ok(s) => format!(
+                    "{:.3} mm RMS, {:.1} N·mm ({:.1} s, {:.1}× real time)",
+                    s.ten.rms, s.ten.effort, s.wall, s.real_time_factor
+                ),
+                Err(e) => e.clone(),
+            }
+        );
+        if cases[i].name != FIGURE_CASE && !o.keep {
+            let _ = std::fs::remove_file(out.join("results.csv"));
+        }
+        r
+    });
+    let tables = tables(&cases, &scores, o);
+    print!("{tables}");
+    let path = o.out.join("tables.md");
+    std::fs::write(&path, &tables).map_err(|e| format!("{}: {e}", path.display()))?;
+    if let Some(i) = cases.iter().position(|c| c.name == FIGURE_CASE)
+        && scores[i].is_ok()
+    {
+        let run = o.out.join(format!("case-{i:02}"));
+        let pngs = figures(&run.join("results.csv"), &o.out.join("figures"), o.warmup)?;
+        for p in pngs {
+            println!("figure: {}", p.display());
+        }
+    }
+    println!("tables: {}", path.display());
+    let failed = scores.iter().filter(|s| s.is_err()).count();
+    if failed > 0 {
+        return Err(format!("{failed} of {total} runs failed (see tables.md)"));
+    }
+    Ok(())
+}
+
+fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> String {
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "# Closed-loop experiments (systems/armc_loop.ssd, 2 kHz, T = 50, p = 6, Table 5.1 weights)\n\n\
+         Synthetic HeartMotion (seed 1) unless said; scored after a {} s warm-up (the loop starts in the \
+         safe mode; outside the arrhythmia runs its switch is off, as in the thesis's simulations); \"10 s\" is the first 10 s after it, \"56 s\" all 56 s. 3-D RMS and maximum of end \
+         effector minus heart (noise-free breathing + heartbeat), RMS control effort sqrt(mean Σ u²). \
+         Thesis: its simulation figures.\n",
+        o.warmup
+    );
+    for (table, title) in [
+        ("5.4", "Table 5.4: RHMPC on data set (c)"),
+        ("A.1", "Table A.1: PD and pole placement"),
+    ] {
+        if !cases.iter().any(|c| c.table == table) {
+            continue;
+        }
+        let _ = writeln!(t, "## {title}\n");
+        let _ = writeln!(
+            t,
+            "| case | RMS 10 s | thesis | max 10 s | effort 10 s | thesis | RMS 56 s | thesis | max 56 s |"
+        );
+        let _ = writeln!(t, "|---|---|---|---|---|---|---|---|---|");
+        for (c, r) in cases.iter().zip(scores).filter(|(c, _)| c.table == table) {
+            match r {
+                Ok(s) => {
+                    let _ = writeln!(
+                        t,
+                        "| {} | {:.3} | {} | {:.3} | {:.1} | {} | {} | {} | {} |",
+                        c.name,
+                        s.ten.rms,
+                        opt(c.thesis.rms10, 3),
+                        s.ten.max,
+                        s.ten.effort,
+                        opt(c.thesis.effort10, 1),
+                        opt(s.all.map(|m| m.rms), 3),
+                        opt(c.thesis.rms56, 3),
+                        opt(s.all.map(|m| m.max), 3),
+                    );
+                }
+                Err(e) => {
+                    let _ = writeln!(t, "| {} | failed: {e} |||||||| ", c.name);
+                }
+            }
+        }
+        let _ = writeln!(t);
+    }
+    if cases.iter().any(|c| c.table == "A.2") {
+        payload_table(&mut t, cases, scores, o);
+    }
+    if cases.iter().any(|c| c.arrhythmia) {
+        arrhythmia_table(&mut t, cases, scores, o);
+    }
+    let rtf: Vec<f64> = scores
+        .iter()
+        .filter_map(|s| s.as_ref().ok())
+        .map(|s| s.real_time_factor)
+        .collect();
+    if !rtf.is_empty() {
+        let _ = writeln!(
+            t,
+            "\nReal-time factor of the runs (one core each, {} in parallel): {:.1} to {:.1}.",
+            o.jobs,
+            rtf.iter().cloned().fold(f64::INFINITY, f64::min),
+            rtf.iter().cloned().fold(0.0, f64::max)
+        );
+    }
+    t
+}
+
+fn payload_table(t: &mut String, cases: &[Case], scores: &[Result<Scored, String>], o: &Options) {
+    let find = |name: &str| cases.iter().position(|c| c.name == name);
+    let _ = writeln!(
+        t,
+        "## Table A.2: the 6.519 g payload on the rigid-body plant (with the controller's rigid-body compensation)\n\n\
+         Thesis (PHANToM experiments, 56 s): PD 0.849 → 0.994 mm (+17 %), RHMPC-ECG 0.681 → 0.767 mm (+12 %).\n"
+    );
+    let window = if o.quick { "10 s" } else { "56 s" };
+    let _ = writeln!(
+        t,
+        "| law | RMS bare ({window}) | RMS payload | increase | effort bare | effort payload |"
+    );
+    let _ = writeln!(t, "|---|---|---|---|---|---|");
+    for law in ["PD", "RHMPC-ECG"] {
+        let pick = |label: &str| {
+            find(&format!("{law}, rigid-body plant, {label}"))
+                .and_then(|i| scores[i].as_ref().ok())
+                .map(|s| s.all.unwrap_or(s.ten))
+        };
+        if let (Some(a), Some(b)) = (pick("bare"), pick("6.519 g payload")) {
+            let _ = writeln!(
+                t,
+                "| {law} | {:.3} | {:.3} | {:+.0} % | {:.1} | {:.1} |",
+                a.rms,
+                b.rms,
+                100.0 * (b.rms / a.rms - 1.0),
+                a.effort,
+                b.effort
+            );
+        }
+    }
+}
+
+fn arrhythmia_table(
+    t: &mut String,
+    cases: &[Case],
+    scores: &[Result<Scored, String>],
+    o: &Options,
+) {
+    let window = if o.quick { "10 s" } else { "56 s" };
+    let _ = writeln!(
+        t,
+        "\n## Arrhythmia: HeartMotion driven by MIT-BIH records (WFDB replay), RHMPC-ECG\n"
+    );
+    let _ = writeln!(
+        t,
+        "| case | RMS ({window}) | max | effort | RMS while flagged / safe | safe-mode share | flag → safe mode (max) | max torque / limit |"
+    );
+    let _ = writeln!(t, "|---|---|---|---|---|---|---|---|");
+    for (c, r) in cases.iter().zip(scores).filter(|(c, _)| c.arrhythmia) {
+        if let Ok(s) = r {
+            let m = s.all.unwrap_or(s.ten);
+            let _ = writeln!(
+                t,
+                "| {} | {:.3} | {:.3} | {:.1} | {} | {:.0} % | {} | {:.2} |",
+                c.name,
+                m.rms,
+                m.max,
+                m.effort,
+                opt(m.flagged_rms, 3),
+                100.0 * m.safe_fraction,
+                m.safe_latency
+                    .map_or("–".into(), |l| format!("{:.0} ms", l * 1e3)),
+                m.torque_ratio
+            );
+        } else if let Err(e) = r {
+            let _ = writeln!(t, "| {} | failed: {e} ||||||| ", c.name);
+        }
+    }
+}

@@ -1,0 +1,35 @@
+"""A short slice of the closed-loop experiments (armc-experiments closed-loop
+--quick, the four RHMPC cases of Table 5.4, 10 s after the warm-up): the
+dissertation's order holds (Table 5.4: exact < ECG < constant, ECG/constant
+0.77 at 56 s, at most 0.8 required), our adaptive estimate sits between exact
+and ECG, the exact reference stays under Table 5.4's 0.276 mm, and the tables
+and figures are written."""
+
+import subprocess
+
+from conftest import ROOT, TARGET
+
+
+def rms10(tables, case):
+    for line in tables.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if cells and cells[0] == case:
+            return float(cells[1])
+    raise AssertionError(f"no row '{case}' in tables.md:\n{tables}")
+
+
+def test_quick_rhmpc_cases_keep_the_thesis_order():
+    out = ROOT / "out" / "test-experiments"
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick",
+                          "--only", "RHMPC, ", "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    tables = (out / "tables.md").read_text()
+    exact = rms10(tables, "RHMPC, exact reference")
+    constant = rms10(tables, "RHMPC, constant period (4.1)-(4.3)")
+    ecg = rms10(tables, "RHMPC, ECG period (4.4)")
+    adaptive = rms10(tables, "RHMPC, adaptive template (ours)")
+    assert exact < 0.276, exact
+    assert exact < adaptive < ecg < constant, (exact, adaptive, ecg, constant)
+    assert ecg / constant <= 0.8, ecg / constant
+    for axis in ("1-X", "2-Y", "3-Z"):
+        assert (out / "figures" / f"axis{axis}.png").stat().st_size > 10_000
