@@ -64,33 +64,48 @@ impl Element {
     }
 }
 
-fn line_of(text: &str, byte: usize) -> usize {
-    text.as_bytes()[..byte.min(text.len())]
-        .iter()
-        .filter(|b| **b == b'\n')
-        .count()
-        + 1
+/// Line numbers of byte positions, for positions met in increasing order:
+/// counts only the newlines since the last position (linear in the text).
+struct Lines<'a> {
+    text: &'a [u8],
+    pos: usize,
+    line: usize,
 }
 
-fn element(text: &str, e: &BytesStart<'_>, pos: usize) -> Result<Element, String> {
+impl<'a> Lines<'a> {
+    fn new(text: &'a str) -> Lines<'a> {
+        Lines {
+            text: text.as_bytes(),
+            pos: 0,
+            line: 1,
+        }
+    }
+
+    /// The 1-based line of byte `byte`.
+    fn at(&mut self, byte: usize) -> usize {
+        let byte = byte.min(self.text.len());
+        if byte < self.pos {
+            // Not met in order: count from the start.
+            return self.text[..byte].iter().filter(|b| **b == b'\n').count() + 1;
+        }
+        self.line += self.text[self.pos..byte]
+            .iter()
+            .filter(|b| **b == b'\n')
+            .count();
+        self.pos = byte;
+        self.line
+    }
+}
+
+fn element(line: usize, e: &BytesStart<'_>) -> Result<Element, String> {
     let name = e.name().into_inner().to_owned();
     let mut attributes = Vec::new();
     for a in e.attributes() {
-        let a = a.map_err(|err| {
-            format!(
-                "line {}: bad attribute in <{name}>: {err}",
-                line_of(text, pos)
-            )
-        })?;
+        let a = a.map_err(|err| format!("line {line}: bad attribute in <{name}>: {err}"))?;
         let key = a.key.into_inner().to_owned();
         let value = a
             .normalized_value(XmlVersion::Implicit1_0)
-            .map_err(|err| {
-                format!(
-                    "line {}: bad value of {name}/@{key}: {err}",
-                    line_of(text, pos)
-                )
-            })?
+            .map_err(|err| format!("line {line}: bad value of {name}/@{key}: {err}"))?
             .into_owned();
         attributes.push((key, value));
     }
@@ -98,24 +113,25 @@ fn element(text: &str, e: &BytesStart<'_>, pos: usize) -> Result<Element, String
         name,
         attributes,
         children: Vec::new(),
-        line: line_of(text, pos),
+        line,
     })
 }
 
 /// Parses `text` into its root element.
 pub fn parse(text: &str) -> Result<Element, String> {
     let mut reader = Reader::from_str(text);
+    let mut lines = Lines::new(text);
     let mut stack: Vec<Element> = Vec::new();
     let mut root = None;
     loop {
         let pos = reader.buffer_position() as usize;
         let event = reader
             .read_event()
-            .map_err(|e| format!("line {}: XML error: {e}", line_of(text, pos)))?;
+            .map_err(|e| format!("line {}: XML error: {e}", lines.at(pos)))?;
         match event {
-            Event::Start(e) => stack.push(element(text, &e, pos)?),
+            Event::Start(e) => stack.push(element(lines.at(pos), &e)?),
             Event::Empty(e) => {
-                let el = element(text, &e, pos)?;
+                let el = element(lines.at(pos), &e)?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None => root = Some(el),

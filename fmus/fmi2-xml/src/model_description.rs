@@ -153,10 +153,13 @@ impl ModelDescription {
     /// depends on), from `<ModelStructure><Outputs>`; `None` means "may depend
     /// on every input" (no dependencies attribute, or not listed).
     pub fn output_dependencies(&self, v: &ScalarVariable) -> Option<&[usize]> {
-        self.outputs
-            .iter()
-            .find(|u| u.index == v.index)
-            .and_then(|u| u.dependencies.as_deref())
+        // FMI 2.0 lists the outputs by ascending index: binary search, with a
+        // linear search for descriptions that do not.
+        let found = match self.outputs.binary_search_by_key(&v.index, |u| u.index) {
+            Ok(i) => Some(&self.outputs[i]),
+            Err(_) => self.outputs.iter().find(|u| u.index == v.index),
+        };
+        found.and_then(|u| u.dependencies.as_deref())
     }
 
     fn check(&self) -> Result<(), String> {
