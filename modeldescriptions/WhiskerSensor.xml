@@ -292,6 +292,18 @@
     <ScalarVariable name="restOffsetZ" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="Heart minus tool at the sensor's rest (offset-nulled) pose, Z: the tip displacement is heart - tool - restOffset">
       <Real unit="mm" start="0" min="-1000" max="1000"/>
     </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="heartEstimateX" valueReference="58" causality="output" variability="continuous" initial="calculated" description="The heart's point of interest as the sensor measures it, X, in the frame of the inputs: tool position (held over the step) + restOffset + reported position. Connect it where the heart position is needed to close the loop on the sensor">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="heartEstimateY" valueReference="59" causality="output" variability="continuous" initial="calculated" description="The heart's point of interest as the sensor measures it, Y, in the frame of the inputs: tool position (held over the step) + restOffset + reported position. Connect it where the heart position is needed to close the loop on the sensor">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="heartEstimateZ" valueReference="60" causality="output" variability="continuous" initial="calculated" description="The heart's point of interest as the sensor measures it, Z, in the frame of the inputs: tool position (held over the step) + restOffset + reported position. Connect it where the heart position is needed to close the loop on the sensor">
+      <Real unit="mm"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -310,6 +322,9 @@
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -327,6 +342,9 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,7 +1,9 @@
 //! The closed-loop experiments: the whole ARMC loop (`systems/armc_loop.ssd`:
 //! HeartMotion → EcgDetector → ReferenceEstimator → RhmpcController →
 //! PhantomPlant at 2 kHz) per case, scored as the dissertation scores them,
-//! with its simulation figures beside ours (Tables 5.4, A.1, A.2).
+//! with its simulation figures beside ours (Tables 5.4, A.1, A.2); and,
+//! beyond the thesis, the loop closed on the WhiskerSensor's measurement
+//! (`systems/armc_loop_whisker.ssd`) and on MIT-BIH arrhythmias.
 //!
 //! Each run lasts the warm-up plus 56 s. The loop starts in the safe mode and
 //! hands over to the feedforward once the ECG's confidence is established (a
@@ -38,9 +40,9 @@ pub struct Options {
     /// The 10 s cases only (for CI).
     #[arg(long)]
     quick: bool,
-    /// Only the cases whose name contains this.
+    /// Only the cases whose name contains one of these (repeatable).
     #[arg(long)]
-    only: Option<String>,
+    only: Vec<String>,
     /// Warm-up before scoring (s).
     #[arg(long, default_value_t = 5.0)]
     warmup: f64,
@@ -70,6 +72,8 @@ struct Thesis {
 /// One case.
 #[derive(Clone, Debug)]
 struct Case {
+    /// The system: 0 `armc_loop.ssd`, 1 `armc_loop_whisker.ssd`.
+    system: usize,
     table: &'static str,
     name: String,
     sets: Vec<String>,
@@ -108,6 +112,7 @@ fn cases(o: &Options) -> Vec<Case> {
     let rigid = ["plant.model=rigid_body", "ctrl.rigidBodyCompensation=true"];
     let mut v = vec![
         Case {
+            system: 0,
             table: "5.4",
             name: "RHMPC, exact reference".into(),
             sets: s(&["est.mode=3"]),
@@ -119,6 +124,7 @@ fn cases(o: &Options) -> Vec<Case> {
             arrhythmia: false,
         },
         Case {
+            system: 0,
             table: "5.4",
             name: "RHMPC, constant period (4.1)-(4.3)".into(),
             sets: s(&["est.mode=0", "est.delayCompensation=false"]),
@@ -130,6 +136,7 @@ fn cases(o: &Options) -> Vec<Case> {
             arrhythmia: false,
         },
         Case {
+            system: 0,
             table: "5.4",
             name: "RHMPC, ECG period (4.4)".into(),
             sets: s(&["est.mode=1"]),
@@ -141,6 +148,7 @@ fn cases(o: &Options) -> Vec<Case> {
             arrhythmia: false,
         },
         Case {
+            system: 0,
             table: "5.4",
             name: "RHMPC, adaptive template (ours)".into(),
             sets: s(&["est.mode=2"]),
@@ -148,6 +156,7 @@ fn cases(o: &Options) -> Vec<Case> {
             arrhythmia: false,
         },
         Case {
+            system: 0,
             table: "A.1",
             name: "PD, exact reference".into(),
             sets: s(&["est.mode=3", "ctrl.mode=1"]),
@@ -159,6 +168,7 @@ fn cases(o: &Options) -> Vec<Case> {
             arrhythmia: false,
         },
         Case {
+            system: 0,
             table: "A.1",
             name: "pole placement, exact reference".into(),
             sets: s(&["est.mode=3", "ctrl.mode=2"]),
@@ -179,6 +189,7 @@ fn cases(o: &Options) -> Vec<Case> {
                 format!("plant.payloadMass={payload}"),
             ]);
             v.push(Case {
+                system: 0,
                 table: "A.2",
                 name: format!("{law}, rigid-body plant, {label}"),
                 sets,
@@ -186,6 +197,27 @@ fn cases(o: &Options) -> Vec<Case> {
                 arrhythmia: false,
             });
         }
+    }
+    for (label, sets) in [
+        (
+            "flat dynamics",
+            s(&[
+                "whisker.resonanceFrequency=1000",
+                "whisker.dampingRatio=0.7",
+            ]),
+        ),
+        ("with the 25 Hz resonance of its defaults", Vec::new()),
+    ] {
+        let mut sets = sets;
+        sets.push("est.mode=1".into());
+        v.push(Case {
+            system: 1,
+            table: "whisker",
+            name: format!("RHMPC-ECG, heart measured by the WhiskerSensor, {label}"),
+            sets,
+            thesis: Thesis::default(),
+            arrhythmia: false,
+        });
     }
     let data = o
         .data
@@ -201,6 +233,7 @@ fn cases(o: &Options) -> Vec<Case> {
             continue;
         }
         v.push(Case {
+            system: 0,
             table: "arrhythmia",
             name: format!("RHMPC-ECG, MIT-BIH {r} replay"),
             sets: vec![
@@ -219,8 +252,8 @@ fn cases(o: &Options) -> Vec<Case> {
     for c in v.iter_mut().filter(|c| !c.arrhythmia) {
         c.sets.push("ctrl.confidenceThreshold=0".into());
     }
-    if let Some(only) = &o.only {
-        v.retain(|c| c.name.contains(only.as_str()));
+    if !o.only.is_empty() {
+        v.retain(|c| o.only.iter().any(|p| c.name.contains(p.as_str())));
     }
     v
 }
@@ -393,14 +426,18 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         .system
         .clone()
         .unwrap_or_else(|| root.join("systems/armc_loop.ssd"));
-    let system = armc_master::load(&system_path).map_err(err)?;
-    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
     let cases = cases(o);
+    let mut systems = vec![armc_master::load(&system_path).map_err(err)?];
+    if cases.iter().any(|c| c.system == 1) {
+        let p = root.join("systems/armc_loop_whisker.ssd");
+        systems.push(armc_master::load(&p).map_err(err)?);
+    }
+    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
     let total = cases.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
     let scores = parallel::map(total, o.jobs, |i| {
         let out = o.out.join(format!("case-{i:02}"));
-        let r = run_case(&system, &cases[i], o, &out);
+        let r = run_case(&systems[cases[i].system], &cases[i], o, &out);
         let k = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
         eprintln!(
             "closed-loop [{k}/{total}] {}: {}",
@@ -489,6 +526,36 @@ fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> Str
     }
     if cases.iter().any(|c| c.table == "A.2") {
         payload_table(&mut t, cases, scores, o);
+    }
+    if cases.iter().any(|c| c.table == "whisker") {
+        let window = if o.quick { "10 s" } else { "56 s" };
+        let _ = writeln!(
+            t,
+            "\n## Beyond the thesis: the heart position measured by the WhiskerSensor (design 1) on the tool \
+             (systems/armc_loop_whisker.ssd)\n\n\
+             Given the same position, RHMPC-ECG scores as in Table 5.4 above.\n"
+        );
+        let _ = writeln!(t, "| case | RMS ({window}) | max | effort |");
+        let _ = writeln!(t, "|---|---|---|---|");
+        for (c, r) in cases
+            .iter()
+            .zip(scores)
+            .filter(|(c, _)| c.table == "whisker")
+        {
+            match r {
+                Ok(sc) => {
+                    let m = sc.all.unwrap_or(sc.ten);
+                    let _ = writeln!(
+                        t,
+                        "| {} | {:.3} | {:.3} | {:.1} |",
+                        c.name, m.rms, m.max, m.effort
+                    );
+                }
+                Err(e) => {
+                    let _ = writeln!(t, "| {} | failed: {e} ||| ", c.name);
+                }
+            }
+        }
     }
     if cases.iter().any(|c| c.arrhythmia) {
         arrhythmia_table(&mut t, cases, scores, o);

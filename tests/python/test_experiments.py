@@ -33,3 +33,23 @@ def test_quick_rhmpc_cases_keep_the_thesis_order():
     assert ecg / constant <= 0.8, ecg / constant
     for axis in ("1-X", "2-Y", "3-Z"):
         assert (out / "figures" / f"axis{axis}.png").stat().st_size > 10_000
+
+
+def test_the_loop_closes_on_the_whisker_sensor():
+    """Beyond the thesis: the heart position measured by the WhiskerSensor on
+    the tool. With flat sensor dynamics the loop tracks within 10 % of the
+    same loop given the position (RHMPC-ECG of Table 5.4, run alongside);
+    the lightly damped 25 Hz resonance of the sensor's defaults, if it were the
+    sensor's own (6.5 attributes it to the test setup), would ring in the loop
+    and at least double the error."""
+    out = ROOT / "out" / "test-experiments-whisker"
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick",
+                          "--only", "WhiskerSensor", "--only", "RHMPC, ECG period", "--out", str(out)],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    tables = (out / "tables.md").read_text()
+    flat = rms10(tables, "RHMPC-ECG, heart measured by the WhiskerSensor, flat dynamics")
+    ringing = rms10(tables, "RHMPC-ECG, heart measured by the WhiskerSensor, with the 25 Hz resonance of its defaults")
+    given = rms10(tables, "RHMPC, ECG period (4.4)")
+    assert flat < 1.1 * given, (flat, given)
+    assert ringing > 2 * flat, (ringing, flat)

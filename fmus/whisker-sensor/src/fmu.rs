@@ -18,12 +18,15 @@ include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 pub struct WhiskerSensor {
     sensor: Option<Sensor>,
     rest_offset: [f64; 3],
+    /// The tool position the last reading was taken from (held over the step).
+    tool: [f64; 3],
 }
 
 const HEART: [RealRef; 3] = [vr::HEARTPOSITIONX, vr::HEARTPOSITIONY, vr::HEARTPOSITIONZ];
 const TOOL: [RealRef; 3] = [vr::TOOLPOSITIONX, vr::TOOLPOSITIONY, vr::TOOLPOSITIONZ];
 const REST: [RealRef; 3] = [vr::RESTOFFSETX, vr::RESTOFFSETY, vr::RESTOFFSETZ];
 const POSITION: [RealRef; 3] = [vr::POSITIONX, vr::POSITIONY, vr::POSITIONZ];
+const HEART_ESTIMATE: [RealRef; 3] = [vr::HEARTESTIMATEX, vr::HEARTESTIMATEY, vr::HEARTESTIMATEZ];
 const COVARIANCE: [RealRef; 6] = [
     vr::COVARIANCEXX,
     vr::COVARIANCEXY,
@@ -139,7 +142,7 @@ impl WhiskerSensor {
 }
 
 impl Model for WhiskerSensor {
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION
@@ -153,6 +156,7 @@ impl Model for WhiskerSensor {
         // All parameters are fixed: they act in Initialization only.
         if phase == Phase::Initialization {
             self.rest_offset = REST.map(|r| v[r]);
+            self.tool = TOOL.map(|r| v[r]);
             self.sensor = Some(Sensor::new(config(v)?, self.displacement(v))?);
         }
         Ok(())
@@ -166,8 +170,9 @@ impl Model for WhiskerSensor {
         v[vr::TRANSDUCERZ] = r.transducer;
         v[vr::BRIDGEVOLTAGEX] = r.bridge[0];
         v[vr::BRIDGEVOLTAGEY] = r.bridge[1];
-        for (rf, p) in POSITION.iter().zip(r.position) {
-            v[*rf] = p;
+        for i in 0..3 {
+            v[POSITION[i]] = r.position[i];
+            v[HEART_ESTIMATE[i]] = self.tool[i] + self.rest_offset[i] + r.position[i];
         }
         for (rf, c) in COVARIANCE.iter().zip(r.covariance) {
             v[*rf] = c;
@@ -177,6 +182,7 @@ impl Model for WhiskerSensor {
 
     fn do_step(&mut self, v: &mut Values, _t: f64, h: f64) -> Result<(), StepError> {
         let d = self.displacement(v);
+        self.tool = TOOL.map(|r| v[r]);
         let s = self
             .sensor
             .as_mut()
@@ -187,6 +193,7 @@ impl Model for WhiskerSensor {
     }
 
     fn save(&self, w: &mut StateWriter) {
+        w.put_f64s(&self.tool);
         w.put_bool(self.sensor.is_some());
         if let Some(s) = &self.sensor {
             w.put_f64s(&s.state());
@@ -210,6 +217,8 @@ impl Model for WhiskerSensor {
 
     fn load(&mut self, v: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
         self.rest_offset = REST.map(|rf| v[rf]);
+        let tool = r.f64s_exact(3, "tool position")?;
+        self.tool = [tool[0], tool[1], tool[2]];
         self.sensor = if r.bool("sensor initialised")? {
             let mut s = Sensor::new(config(v).map_err(StateError)?, self.displacement(v))
                 .map_err(StateError)?;
