@@ -24,6 +24,8 @@ use std::path::{Path, PathBuf};
 use armc_master::simulation::Assignment;
 use armc_master::{RunOptions, SystemSpec, parallel, plot};
 
+use crate::replay;
+
 const AXES: [&str; 3] = ["X", "Y", "Z"];
 /// The controller's default torque limits (N·mm).
 const TORQUE_LIMIT: [f64; 3] = [1700.0, 1400.0, 1400.0];
@@ -219,30 +221,17 @@ fn cases(o: &Options) -> Vec<Case> {
             arrhythmia: false,
         });
     }
-    let data = o
-        .data
-        .clone()
-        .unwrap_or_else(|| armc_wfdb::data_dir(&crate::workspace_root()));
     for r in ["119", "208"] {
-        let hea = data.join("mitdb-ds1").join(format!("{r}.hea"));
-        if !hea.is_file() {
-            eprintln!(
-                "closed-loop: SKIPPED the MIT-BIH {r} arrhythmia run: no {} (set ARMC_DATA_DIR or --data)",
-                hea.display()
-            );
+        let Some(hea) = replay::mitdb_header(o.data.as_deref(), r, "closed-loop") else {
             continue;
-        }
+        };
+        let mut sets = vec!["est.mode=1".to_string()];
+        sets.extend(replay::replay_sets(&hea));
         v.push(Case {
             system: 0,
             table: "arrhythmia",
             name: format!("RHMPC-ECG, MIT-BIH {r} replay"),
-            sets: vec![
-                "est.mode=1".into(),
-                format!("heart.replayFile={}", hea.display()),
-                "heart.ecgChannel=MLII".into(),
-                "est.bufferLength=4000".into(),
-                "est.periodMax=1.9".into(),
-            ],
+            sets,
             thesis: Thesis::default(),
             arrhythmia: true,
         });

@@ -9,6 +9,7 @@ pub mod closed_loop;
 pub mod ecg_bench;
 pub mod heatmap;
 pub mod prediction;
+pub mod replay;
 
 use std::path::PathBuf;
 

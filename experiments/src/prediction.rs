@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 use armc_master::simulation::Assignment;
 use armc_master::{RunOptions, SystemSpec, parallel, plot};
 
-use crate::heatmap;
+use crate::{heatmap, replay};
 
 const AXES: [&str; 3] = ["X", "Y", "Z"];
 /// Recording interval in samples.
@@ -229,31 +229,17 @@ fn data_sets(o: &Options) -> Result<Vec<DataSet>, String> {
     if o.no_replay {
         return Ok(v);
     }
-    let data = o
-        .data
-        .clone()
-        .unwrap_or_else(|| armc_wfdb::data_dir(&crate::workspace_root()));
     for r in &o.records {
-        let hea = data.join("mitdb-ds1").join(format!("{r}.hea"));
-        if !hea.is_file() {
-            eprintln!(
-                "predict-bench: SKIPPED MIT-BIH {r}: no {} (set ARMC_DATA_DIR or --data)",
-                hea.display()
-            );
+        let Some(hea) = replay::mitdb_header(o.data.as_deref(), r, "predict-bench") else {
             continue;
-        }
+        };
         let rr = mean_rr(&hea, 360.0)?;
+        let mut sets = replay::replay_sets(&hea);
+        // The constant mode at the record's mean R-R interval.
+        sets.push(format!("est.constantPeriod={rr:.4}"));
         v.push(DataSet {
             name: format!("MIT-BIH {r} replay (mean RR {rr:.3} s)"),
-            sets: vec![
-                format!("heart.replayFile={}", hea.display()),
-                "heart.ecgChannel=MLII".into(),
-                // Slower hearts and ectopic pauses: a 2 s buffer, periods to 1.9 s,
-                // and the constant mode at the record's mean R-R interval.
-                "est.bufferLength=4000".into(),
-                "est.periodMax=1.9".into(),
-                format!("est.constantPeriod={rr:.4}"),
-            ],
+            sets,
         });
     }
     Ok(v)
