@@ -60,6 +60,10 @@ pub struct Options {
     /// Extra `component.variable=value` for every run.
     #[arg(long = "set")]
     sets: Vec<String>,
+    /// Instead of the cases, the Fig 5.1 grid: RHMPC-ECG's closed-loop RMS
+    /// error (first 10 s) for p = 2..9 against T = 10..90.
+    #[arg(long)]
+    sweep: bool,
 }
 
 /// The dissertation's simulation figures for a case: RMS error at 10 s and
@@ -408,9 +412,104 @@ fn figures(results: &Path, dir: &Path, t0: f64) -> Result<Vec<PathBuf>, String> 
 /// The name of the case the default run shows and draws.
 pub const FIGURE_CASE: &str = "RHMPC, ECG period (4.4)";
 
-/// `closed-loop`: every case, tables.md and the figures of the RHMPC-ECG run.
+/// The Fig 5.1 grid: the correction order p of (4.2) against the horizon T
+/// (estimator and controller), RHMPC-ECG, closed-loop RMS error over the
+/// first 10 s after the warm-up; `sweep.csv` and the heat map `sweep.png`.
+fn sweep(o: &Options, system: &SystemSpec) -> Result<(), String> {
+    let ps: Vec<usize> = (2..=9).collect();
+    let ts: Vec<usize> = (1..=9).map(|i| 10 * i).collect();
+    let grid: Vec<(usize, usize)> = ps
+        .iter()
+        .flat_map(|&p| ts.iter().map(move |&t| (p, t)))
+        .collect();
+    let quick = Options {
+        quick: true,
+        ..o.clone()
+    };
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let scores = parallel::map(grid.len(), o.jobs, |i| {
+        let (p, t) = grid[i];
+        let case = Case {
+            system: 0,
+            table: "sweep",
+            name: format!("p = {p}, T = {t}"),
+            sets: vec![
+                "est.mode=1".into(),
+                "ctrl.confidenceThreshold=0".into(),
+                format!("est.correctionOrder={p}"),
+                format!("est.horizon={t}"),
+                format!("ctrl.horizon={t}"),
+            ],
+            thesis: Thesis::default(),
+            arrhythmia: false,
+        };
+        let out = o.out.join(format!("sweep-p{p}-T{t}"));
+        let r = run_case(system, &case, &quick, &out);
+        let _ = std::fs::remove_file(out.join("results.csv"));
+        let k = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+        eprintln!(
+            "closed-loop sweep [{k}/{}] p = {p}, T = {t}: {}",
+            grid.len(),
+            match &r {
+                Ok(s) => format!("{:.4} mm", s.ten.rms),
+                Err(e) => e.clone(),
+            }
+        );
+        r
+    });
+    let mut csv = String::from("p,T,rms_mm,effort_nmm,error\n");
+    let mut z = vec![vec![f64::NAN; ts.len()]; ps.len()];
+    let mut best: Option<(f64, usize, usize)> = None;
+    for (i, &(p, t)) in grid.iter().enumerate() {
+        match &scores[i] {
+            Ok(s) => {
+                let _ = writeln!(csv, "{p},{t},{},{},", s.ten.rms, s.ten.effort);
+                z[p - 2][t / 10 - 1] = s.ten.rms;
+                if best.is_none_or(|b| s.ten.rms < b.0) {
+                    best = Some((s.ten.rms, p, t));
+                }
+            }
+            Err(e) => {
+                let _ = writeln!(csv, "{p},{t},,,\"{}\"", e.replace('"', "'"));
+            }
+        }
+    }
+    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+    let path = o.out.join("sweep.csv");
+    std::fs::write(&path, csv).map_err(|e| format!("{}: {e}", path.display()))?;
+    let png = o.out.join("sweep.png");
+    crate::heatmap::draw(
+        &png,
+        "RHMPC-ECG closed loop: RMS error (mm) against p and T (Fig 5.1)",
+        &ps,
+        &ts,
+        &z,
+    )?;
+    if let Some((rms, p, t)) = best {
+        println!(
+            "sweep: best p = {p}, T = {t} ({rms:.4} mm; the thesis chose p = 6, T = 50); {} and {}",
+            path.display(),
+            png.display()
+        );
+    }
+    let failed = scores.iter().filter(|s| s.is_err()).count();
+    if failed > 0 {
+        return Err(format!("{failed} sweep runs failed (see sweep.csv)"));
+    }
+    Ok(())
+}
+
+/// `closed-loop`: every case, tables.md and the figures of the RHMPC-ECG run
+/// (or, with `--sweep`, the Fig 5.1 grid).
 pub fn experiments(o: &Options) -> Result<(), String> {
     let root = crate::workspace_root();
+    if o.sweep {
+        let path = o
+            .system
+            .clone()
+            .unwrap_or_else(|| root.join("systems/armc_loop.ssd"));
+        return sweep(o, &armc_master::load(&path).map_err(err)?);
+    }
     let system_path = o
         .system
         .clone()

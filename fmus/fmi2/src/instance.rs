@@ -72,11 +72,19 @@ pub struct Instance<M: Model> {
     snapshots: BTreeMap<SnapshotHandle, Box<Snapshot<M>>>,
 }
 
-/// Relative tolerance for comparing communication points and step sizes.
-const TIME_EPS: f64 = 1e-9;
+/// Tolerance for comparing communication points, as a fraction of the step.
+const STEP_EPS: f64 = 1e-6;
+/// ... or in units of the times' rounding (a master that accumulates time
+/// and one that multiplies differ by a few ulps).
+const TIME_ULPS: f64 = 8.0;
 
-fn time_matches(a: f64, b: f64) -> bool {
-    (a - b).abs() <= TIME_EPS * a.abs().max(b.abs()).max(1.0)
+/// Whether communication points `a` and `b` are the same for a step of `h`:
+/// within a millionth of the step, or within a few ulps of the times — the
+/// same at t = 1e6 s as at t = 0 (a tolerance relative to t would accept a
+/// whole step's difference late in a run).
+fn time_matches(a: f64, b: f64, h: f64) -> bool {
+    let d = (a - b).abs();
+    d <= (STEP_EPS * h).max(TIME_ULPS * f64::EPSILON * a.abs().max(b.abs()))
 }
 
 impl<M: Model> Instance<M> {
@@ -426,7 +434,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2DoStep`.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         self.require(Function::DoStep)?;
-        if !t.is_finite() || !time_matches(t, self.time) {
+        if !t.is_finite() || !time_matches(t, self.time, h) {
             return Err(CallError::error(format!(
                 "currentCommunicationPoint {t} differs from the instance's time {}",
                 self.time
@@ -439,7 +447,7 @@ impl<M: Model> Instance<M> {
         }
         if let Some(stop) = self.stop_time
             && t + h > stop
-            && !time_matches(t + h, stop)
+            && !time_matches(t + h, stop, h)
         {
             return Err(CallError::error(format!(
                 "step from {t} by {h} passes the stop time {stop} given to fmi2SetupExperiment"

@@ -68,7 +68,7 @@ fn bench(c: &mut Criterion) {
                 } else {
                     0.0003 + (k % 100_000) as f64 * 1e-12
                 };
-                p.advance_by(u, black_box(step));
+                p.advance_by(u, black_box(step)).unwrap();
                 black_box(p.positions())
             })
         });

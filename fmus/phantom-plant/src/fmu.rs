@@ -108,7 +108,9 @@ impl Model for PhantomPlant {
             .plant
             .as_mut()
             .ok_or_else(|| StepError::Failed("the plant was never initialised".into()))?;
-        plant.advance_by(TORQUES.map(|r| values[r]), h);
+        plant
+            .advance_by(TORQUES.map(|r| values[r]), h)
+            .map_err(StepError::Rejected)?;
         if !plant.is_finite() {
             return Err(StepError::Failed(
                 "the plant state overflowed to a non-finite value".into(),

@@ -16,6 +16,11 @@ const MULTIPLE_EPS: f64 = 1e-9;
 /// How many distinct odd step lengths keep their hold matrices.
 const CACHE_SIZE: usize = 16;
 
+/// Up to this many internal steps a communication step loops the internal
+/// step's matrices; a longer one takes the hold of its own length, so that a
+/// call costs the same however long the step.
+const MAX_LOOPED: u64 = 64;
+
 /// The PHANToM's three decoupled axes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinearPlant {
@@ -61,7 +66,7 @@ impl LinearPlant {
 
     /// Advances by `h` seconds (any h > 0) with `torque` (N·mm) held.
     pub fn advance_by(&mut self, torque: [f64; 3], h: f64) {
-        if let Some(n) = self.steps_for(h) {
+        if let Some(n) = self.steps_for(h).filter(|n| *n <= MAX_LOOPED) {
             return self.advance(torque, n);
         }
         let key = h.to_bits();
@@ -267,6 +272,25 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// A step of 1e6 s costs one matrix exponential, not 2e9 internal steps,
+    /// and lands on the continuous solution: from rest under a unit torque
+    /// the rigid-body terms h0 t²/2 + h1 t + h2 of the partial fractions.
+    #[test]
+    fn a_huge_step_is_one_hold() {
+        let mut p = LinearPlant::new(H, [0.0; 3]);
+        let t = 1e3;
+        p.advance_by([1.0, 0.0, 0.0], t);
+        let want = step_response(&G1, t);
+        assert!(
+            (p.positions()[0] / want - 1.0).abs() < 1e-9,
+            "{} vs {want}",
+            p.positions()[0]
+        );
+        let mut q = LinearPlant::new(H, [0.0; 3]);
+        q.advance_by([1.0, 0.0, 0.0], 1e6);
+        assert!(q.is_finite());
     }
 
     /// A step of a few ulps leaves the state as it was, to rounding.

@@ -95,11 +95,15 @@ impl Plant {
         }
     }
 
-    /// Advances by `h` seconds (any h > 0) with `torque` (N·mm) commanded and held.
-    pub fn advance_by(&mut self, torque: [f64; 3], h: f64) {
+    /// Advances by `h` seconds (any h > 0) with `torque` (N·mm) commanded and
+    /// held, or says why the step is refused (the state is then unchanged).
+    pub fn advance_by(&mut self, torque: [f64; 3], h: f64) -> Result<(), String> {
         let u = self.applied_torque(torque);
         match &mut self.model {
-            Model::Linear(p) => p.advance_by(u, h),
+            Model::Linear(p) => {
+                p.advance_by(u, h);
+                Ok(())
+            }
             Model::RigidBody(p) => p.advance_by(u, h),
         }
     }

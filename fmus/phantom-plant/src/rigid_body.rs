@@ -9,6 +9,10 @@ use armc_phantom::rigid_body::kinematics::{forward, inverse, jacobian};
 use armc_phantom::rigid_body::parameters::{LinkParameters, PHANTOM_PREMIUM_15};
 use nalgebra::Vector3;
 
+/// The most Runge-Kutta sub-steps one call takes (about 0.6 s of work): a
+/// longer step is refused, so that no call blocks its host.
+pub const MAX_SUBSTEPS: u64 = 1_000_000;
+
 /// What a torque input of 1 N·mm means.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TorqueUnit {
@@ -66,20 +70,32 @@ impl RigidBodyPlant {
         })
     }
 
-    /// The number of equal sub-steps a communication step of `h` seconds takes.
-    pub fn substeps(&self, h: f64) -> u64 {
+    /// The number of equal sub-steps a communication step of `h` seconds
+    /// takes, or why it would take too many.
+    pub fn substeps(&self, h: f64) -> Result<u64, String> {
         // A step a hair over max_step (accumulated clocks) is still one sub-step.
-        ((h / self.max_step) * (1.0 - 1e-9)).ceil().max(1.0) as u64
+        let n = ((h / self.max_step) * (1.0 - 1e-9)).ceil().max(1.0);
+        if n > MAX_SUBSTEPS as f64 {
+            return Err(format!(
+                "communicationStepSize {h} s would take {n:.3e} Runge-Kutta sub-steps of at most internalStep {} s; \
+                 more than {MAX_SUBSTEPS} per call are refused (split the step)",
+                self.max_step
+            ));
+        }
+        Ok(n as u64)
     }
 
-    /// Advances by `h` seconds (any h > 0) with `torque` (input units) held.
-    pub fn advance_by(&mut self, torque: [f64; 3], h: f64) {
+    /// Advances by `h` seconds with `torque` (input units) held, or refuses a
+    /// step that would take more than [`MAX_SUBSTEPS`] sub-steps (the state is
+    /// then unchanged).
+    pub fn advance_by(&mut self, torque: [f64; 3], h: f64) -> Result<(), String> {
         let tau = Vector3::from(torque).component_mul(&self.input_gain);
-        let n = self.substeps(h);
+        let n = self.substeps(h)?;
         let dt = h / n as f64;
         for _ in 0..n {
             self.state = step(&self.dynamics, &self.state, &tau, &self.friction, dt);
         }
+        Ok(())
     }
 
     /// Joint angles θ (rad).

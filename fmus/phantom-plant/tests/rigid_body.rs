@@ -52,7 +52,7 @@ fn small_signal_response_is_the_identified_double_integrator() {
             let comp = p.rigid_body().unwrap().gravity_input();
             let mut torque = comp;
             torque[axis] += u;
-            p.advance_by(torque, H);
+            p.advance_by(torque, H).unwrap();
         }
         let y = p.positions();
         let want = g * u * t_end * t_end / 2.0;
@@ -81,7 +81,7 @@ fn gravity_moves_the_arm_as_the_model_predicts() {
     let t = 0.02;
     for payload in [0.0, 0.006519, 0.010] {
         let mut p = Plant::new(&config(ModelKind::RigidBody, payload, 0.0)).unwrap();
-        p.advance_by([0.0; 3], t);
+        p.advance_by([0.0; 3], t).unwrap();
         // The prediction, from the NOTES §5 coefficients directly.
         let (l1, g) = (P.l1, STANDARD_GRAVITY);
         let n2 = g * (2.0 * l1 * P.m_a + 2.0 * P.l5 * P.m_be + l1 * P.m_c) / 2.0 + payload * g * l1;
@@ -100,7 +100,7 @@ fn gravity_moves_the_arm_as_the_model_predicts() {
     }
     // Coulomb friction of 20 mN·m holds the bare arm (|N2(0)| = 16.3 mN·m).
     let mut p = Plant::new(&config(ModelKind::RigidBody, 0.0, 20.0)).unwrap();
-    p.advance_by([0.0; 3], 1.0);
+    p.advance_by([0.0; 3], 1.0).unwrap();
     assert_eq!(p.positions(), [0.0; 3]);
 }
 
@@ -128,8 +128,8 @@ fn any_step_size_lands_on_the_fine_solution() {
     let mut worst = 0.0_f64;
     for h in &steps {
         let u = torque(t);
-        coarse.advance_by(u, *h);
-        fine.advance_by(u, *h);
+        coarse.advance_by(u, *h).unwrap();
+        fine.advance_by(u, *h).unwrap();
         t += h;
         let (a, b) = (coarse.positions(), fine.positions());
         for k in 0..3 {
@@ -155,7 +155,7 @@ fn saturation_and_encoder() {
         [1700.0, -1400.0, 3.0]
     );
     let mut p = p;
-    p.advance_by([40.0, -30.0, 20.0], 0.05);
+    p.advance_by([40.0, -30.0, 20.0], 0.05).unwrap();
     for (i, q) in p.joint_angles().iter().enumerate() {
         let counts = q / armc_phantom::rigid_body::parameters::encoder_resolution(i);
         assert!(
@@ -203,7 +203,7 @@ fn pd_with_gravity_compensation_tracks() {
                 let (kp, kd) = (w * w / gains[i], 2.0 * 0.7 * w / gains[i]);
                 kp * (r[i] - y[i]) - kd * v[i] + comp[i]
             });
-            p.advance_by(torque, H);
+            p.advance_by(torque, H).unwrap();
             if t >= 1.0 {
                 let (y, r) = (p.positions(), reference(t + H));
                 err += (0..3).map(|i| (y[i] - r[i]).powi(2)).sum::<f64>();
@@ -244,7 +244,7 @@ fn pd_with_gravity_compensation_tracks() {
 fn rigid_body_state_round_trip() {
     let c = config(ModelKind::RigidBody, 0.003, 10.0);
     let mut p = Plant::new(&c).unwrap();
-    p.advance_by([50.0, 20.0, -10.0], 0.0123);
+    p.advance_by([50.0, 20.0, -10.0], 0.0123).unwrap();
     let mut q = Plant::new(&c).unwrap();
     q.set_state(&p.state()).unwrap();
     assert_eq!(p, q);
@@ -252,4 +252,19 @@ fn rigid_body_state_round_trip() {
     // The inertia the coefficients give matches the dynamics module's.
     let d = Dynamics::new(&P, 0.0, STANDARD_GRAVITY);
     assert!(d.mass_matrix(&Vector3::zeros())[(1, 2)] == 0.0);
+}
+
+/// A step that would take more than a million sub-steps is refused with the
+/// reason, and the state is unchanged (no call blocks its host).
+#[test]
+fn a_step_too_long_to_sub_step_is_refused() {
+    let mut p = Plant::new(&config(ModelKind::RigidBody, 0.0, 10.0)).unwrap();
+    let before = p.clone();
+    let e = p.advance_by([1.0; 3], 1e6).unwrap_err();
+    assert!(e.contains("sub-steps") && e.contains("refused"), "{e}");
+    assert_eq!(p, before);
+    // The linear mode takes it in one hold.
+    let mut q = Plant::new(&config(ModelKind::Linear, 0.0, 0.0)).unwrap();
+    q.advance_by([1.0; 3], 1e6).unwrap();
+    assert!(q.is_finite());
 }
