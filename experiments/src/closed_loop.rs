@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 use armc_master::simulation::Assignment;
 use armc_master::{RunOptions, SystemSpec, parallel, plot};
 
-use crate::replay;
+use crate::{case_systems, replay};
 
 const AXES: [&str; 3] = ["X", "Y", "Z"];
 /// The controller's default torque limits (N·mm).
@@ -60,6 +60,10 @@ pub struct Options {
     /// Extra `component.variable=value` for every run.
     #[arg(long = "set")]
     sets: Vec<String>,
+    /// Only write one SSP system per case into this directory (FMU sources
+    /// relative to it), then stop; `experiments/systems` holds them.
+    #[arg(long, value_name = "DIR")]
+    write_systems: Option<PathBuf>,
     /// Instead of the cases, the Fig 5.1 grid: RHMPC-ECG's closed-loop RMS
     /// error (first 10 s) for p = 2..9 against T = 10..90.
     #[arg(long)]
@@ -330,6 +334,8 @@ struct Scored {
     real_time_factor: f64,
 }
 
+/// Runs the case's own system (its parameters bound in the SSD) or, for a
+/// `system` given with its sets, that.
 fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result<Scored, String> {
     let stop = o.warmup + if o.quick { 10.0 } else { 56.0 };
     let mut opts = RunOptions::new(out);
@@ -521,11 +527,42 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         systems.push(armc_master::load(&p).map_err(err)?);
     }
     std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+    // One SSP system per case, the case's parameters bound in it: what runs
+    // is what opens elsewhere.
+    let dir = o
+        .write_systems
+        .clone()
+        .unwrap_or_else(|| o.out.join("systems"));
+    let mut case_systems = Vec::new();
+    // The arrhythmia cases name a data file of this machine: run, not committed.
+    let written: Vec<&Case> = cases
+        .iter()
+        .filter(|c| o.write_systems.is_none() || !c.arrhythmia)
+        .collect();
+    for c in written {
+        let base = &systems[c.system];
+        let types = case_systems::parameter_types(base, &c.sets)?;
+        case_systems.push(case_systems::write(base, &c.name, &c.sets, &types, &dir)?);
+    }
+    if o.write_systems.is_some() {
+        for p in &case_systems {
+            println!("{}", p.display());
+        }
+        return Ok(());
+    }
+    let case_systems: Vec<SystemSpec> = case_systems
+        .iter()
+        .map(|p| armc_master::load(p).map_err(err))
+        .collect::<Result<_, _>>()?;
     let total = cases.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
     let scores = parallel::map(total, o.jobs, |i| {
         let out = o.out.join(format!("case-{i:02}"));
-        let r = run_case(&systems[cases[i].system], &cases[i], o, &out);
+        let bound = Case {
+            sets: Vec::new(),
+            ..cases[i].clone()
+        };
+        let r = run_case(&case_systems[i], &bound, o, &out);
         let k = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
         eprintln!(
             "closed-loop [{k}/{total}] {}: {}",

@@ -5,6 +5,7 @@
 //! benchmark ([`ecg_bench`]), the ReferenceEstimator's prediction benchmark
 //! ([`prediction`]) and the closed-loop experiments ([`closed_loop`]).
 
+pub mod case_systems;
 pub mod closed_loop;
 pub mod ecg_bench;
 pub mod heatmap;

@@ -53,3 +53,32 @@ def test_the_loop_closes_on_the_whisker_sensor():
     given = rms10(tables, "RHMPC, ECG period (4.4)")
     assert flat < 1.1 * given, (flat, given)
     assert ringing > 2 * flat, (ringing, flat)
+
+
+def test_each_case_is_a_system_that_stands_alone():
+    """Every case runs from its own SSP system (its parameters bound in the
+    SSD, FMU sources relative): run by plain `armc run`, the exact-reference
+    case scores what the experiment's table says (to its 3 decimals)."""
+    import numpy as np
+
+    out = ROOT / "out" / "test-experiments-ssd"
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick",
+                          "--only", "RHMPC, exact", "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    table = rms10((out / "tables.md").read_text(), "RHMPC, exact reference")
+    ssd = out / "systems" / "rhmpc-exact-reference.ssd"
+    text = ssd.read_text()
+    assert '<ssv:Parameter name="mode"><ssv:Integer value="3"/>' in text
+    assert 'source="../../../dist/fmus/' in text
+    rec = []
+    for i, a in zip("123", "XYZ"):
+        rec += ["--record", f"plant.position{i}", "--record", f"heart.heartbeat{a}", "--record", f"heart.breathing{a}"]
+    alone = out / "alone"
+    res = subprocess.run([str(TARGET / "release" / "armc"), "run", str(ssd), "--stop-time", "15",
+                          "--out", str(alone)] + rec, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    d = np.genfromtxt(alone / "results.csv", delimiter=",", names=True)
+    k = (d["time"] >= 5.0) & (d["time"] <= 15.0 + 1e-9)
+    e2 = sum((d[f"plantposition{i}"] - d[f"heartheartbeat{a}"] - d[f"heartbreathing{a}"])[k] ** 2
+             for i, a in zip("123", "XYZ"))
+    assert abs(np.sqrt(np.mean(e2)) - table) < 6e-4, (np.sqrt(np.mean(e2)), table)

@@ -1,0 +1,181 @@
+//! One SSP system per closed-loop case: the base system (`armc_loop.ssd` or
+//! `armc_loop_whisker.ssd`) with the case's parameters as SSP parameter
+//! bindings, FMU sources relative to where the file is written, so that each
+//! case also opens in another tool (OMSimulator) with the same values.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Component, Path, PathBuf};
+
+use armc_fmi2_xml::VarType;
+use armc_master::SystemSpec;
+use armc_master::simulation::Assignment;
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+/// A file name for a case: lower case, runs of other characters as one `-`.
+pub fn slug(name: &str) -> String {
+    let mut s = String::new();
+    for c in name.chars() {
+        if c.is_ascii_alphanumeric() {
+            s.push(c.to_ascii_lowercase());
+        } else if !s.ends_with('-') {
+            s.push('-');
+        }
+    }
+    s.trim_matches('-').to_owned()
+}
+
+fn escape(v: &str) -> String {
+    v.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `to` relative to directory `from` (both made absolute, `..` resolved).
+fn relative(from: &Path, to: &Path) -> Result<PathBuf, String> {
+    let parts = |p: &Path| -> Result<Vec<std::ffi::OsString>, String> {
+        let abs = std::path::absolute(p).map_err(|e| format!("{}: {e}", p.display()))?;
+        let mut v = Vec::new();
+        for c in abs.components() {
+            match c {
+                Component::ParentDir => {
+                    v.pop();
+                }
+                Component::Normal(s) => v.push(s.to_owned()),
+                _ => {}
+            }
+        }
+        Ok(v)
+    };
+    let (f, t) = (parts(from)?, parts(to)?);
+    let common = f.iter().zip(&t).take_while(|(a, b)| a == b).count();
+    let mut out = PathBuf::new();
+    for _ in common..f.len() {
+        out.push("..");
+    }
+    for c in &t[common..] {
+        out.push(c);
+    }
+    Ok(out)
+}
+
+/// The types of the parameters `sets` name, from the FMUs' descriptions.
+pub fn parameter_types(
+    system: &SystemSpec,
+    sets: &[String],
+) -> Result<BTreeMap<(String, String), VarType>, String> {
+    let mut types = BTreeMap::new();
+    let mut loaded = BTreeMap::new();
+    for s in sets {
+        let a = Assignment::parse(s).map_err(err)?;
+        let comp = system
+            .components
+            .iter()
+            .find(|c| c.name == a.component)
+            .ok_or_else(|| format!("{s}: no component '{}' in {}", a.component, system.name))?;
+        if !loaded.contains_key(&comp.name) {
+            let fmu = armc_master::component::load_fmu(&comp.source, &comp.name).map_err(err)?;
+            loaded.insert(comp.name.clone(), fmu.md);
+        }
+        let md = &loaded[&comp.name];
+        let v = md
+            .variable(&a.variable)
+            .ok_or_else(|| format!("{s}: {} has no variable '{}'", comp.name, a.variable))?;
+        types.insert((a.component, a.variable), v.var_type);
+    }
+    Ok(types)
+}
+
+/// Writes `dir/<slug>.ssd`: `base` (read from its file) with `sets` bound as
+/// parameters, named and described for the case. Returns the path.
+pub fn write(
+    base: &SystemSpec,
+    case: &str,
+    sets: &[String],
+    types: &BTreeMap<(String, String), VarType>,
+    dir: &Path,
+) -> Result<PathBuf, String> {
+    let mut text =
+        std::fs::read_to_string(&base.path).map_err(|e| format!("{}: {e}", base.path.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    // Sources relative to the new file.
+    let base_dir = base.path.parent().unwrap_or(Path::new("."));
+    for c in &base.components {
+        let old = format!("source=\"{}\"", relative(base_dir, &c.source)?.display());
+        let new = format!("source=\"{}\"", relative(dir, &c.source)?.display());
+        text = text.replace(&old, &new);
+    }
+    // The parameters, per component.
+    let mut per: BTreeMap<String, String> = BTreeMap::new();
+    for s in sets {
+        let a = Assignment::parse(s).map_err(err)?;
+        let ty = types
+            .get(&(a.component.clone(), a.variable.clone()))
+            .ok_or_else(|| format!("{s}: no type"))?;
+        let line = per.entry(a.component.clone()).or_default();
+        let _ = writeln!(
+            line,
+            "                  <ssv:Parameter name=\"{}\"><ssv:{} value=\"{}\"/></ssv:Parameter>",
+            escape(&a.variable),
+            ty.name(),
+            escape(&a.value)
+        );
+    }
+    for (comp, lines) in per {
+        let open = format!("<ssd:Component name=\"{comp}\"");
+        let start = text
+            .find(&open)
+            .ok_or_else(|| format!("{}: no component {comp}", base.path.display()))?;
+        let end = start
+            + text[start..]
+                .find("</ssd:Component>")
+                .ok_or_else(|| format!("{}: component {comp} not closed", base.path.display()))?;
+        let element = &text[start..end];
+        let (at, insert) = match element.find("</ssv:Parameters>") {
+            // At the start of the closing tag's line.
+            Some(i) => (
+                text[..start + i].rfind('\n').map_or(start + i, |n| n + 1),
+                lines,
+            ),
+            None => (
+                end,
+                format!(
+                    "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n              \
+                     <ssv:ParameterSet version=\"1.0\" name=\"parameters\">\n                <ssv:Parameters>\n{lines}                \
+                     </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          \
+                     </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n      "
+                ),
+            ),
+        };
+        text.insert_str(at, &insert);
+    }
+    let slug = slug(case);
+    text = text.replacen(
+        &format!("name=\"{}\" version=\"1.0\"", base.name),
+        &format!("name=\"{}\" version=\"1.0\"", slug.replace('-', "_")),
+        1,
+    );
+    text = text.replacen(
+        "description=\"",
+        &format!(
+            "description=\"Closed-loop case '{}' (armc-experiments closed-loop): ",
+            escape(case)
+        ),
+        1,
+    );
+    if !text.contains("xmlns:ssv=") {
+        text = text.replacen(
+            "xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"",
+            "xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n  \
+             xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"",
+            1,
+        );
+    }
+    let path = dir.join(format!("{slug}.ssd"));
+    std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
