@@ -2618,28 +2618,28 @@
       <Real unit="1" start="0.9" min="-0.999" max="0.999"/>
     </ScalarVariable>
     <!-- index 645 -->
-    <ScalarVariable name="kp_1" valueReference="644" causality="parameter" variability="fixed" initial="exact" description="PD position gain, axis 1 (A.4): the rigid body c0/s^2 placed at 10 Hz with damping 0.7 (kp = w^2 / c0): the fastest of 5, 10, 20, 40 Hz stable on every axis with the one-step computation delay; not yet tuned on heart motion">
-      <Real unit="N.mm/mm" start="15.086" min="0" max="1e9"/>
+    <ScalarVariable name="kp_1" valueReference="644" causality="parameter" variability="fixed" initial="exact" description="PD position gain, axis 1 (A.4): the rigid body c0/s^2 placed at 22 Hz with damping 0.35 (kp = w^2 / c0), tuned on synthetic heart motion seed 2 (closed loop 0.51 mm there; seed 1 held out): the loop loses stability near 26-28 Hz through the structural modes, and more damping (kd) destabilises it sooner">
+      <Real unit="N.mm/mm" start="73.018" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- index 646 -->
     <ScalarVariable name="kp_2" valueReference="645" causality="parameter" variability="fixed" initial="exact" description="PD position gain, axis 2">
-      <Real unit="N.mm/mm" start="9.5056" min="0" max="1e9"/>
+      <Real unit="N.mm/mm" start="46.007" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- index 647 -->
     <ScalarVariable name="kp_3" valueReference="646" causality="parameter" variability="fixed" initial="exact" description="PD position gain, axis 3">
-      <Real unit="N.mm/mm" start="3.7791" min="0" max="1e9"/>
+      <Real unit="N.mm/mm" start="18.291" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- index 648 -->
     <ScalarVariable name="kd_1" valueReference="647" causality="parameter" variability="fixed" initial="exact" description="PD velocity gain, axis 1 (A.4): kd = 2 zeta w / c0">
-      <Real unit="N.mm.s/mm" start="0.33615" min="0" max="1e9"/>
+      <Real unit="N.mm.s/mm" start="0.36976" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- index 649 -->
     <ScalarVariable name="kd_2" valueReference="648" causality="parameter" variability="fixed" initial="exact" description="PD velocity gain, axis 2">
-      <Real unit="N.mm.s/mm" start="0.2118" min="0" max="1e9"/>
+      <Real unit="N.mm.s/mm" start="0.23298" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- index 650 -->
     <ScalarVariable name="kd_3" valueReference="649" causality="parameter" variability="fixed" initial="exact" description="PD velocity gain, axis 3">
-      <Real unit="N.mm.s/mm" start="0.084205" min="0" max="1e9"/>
+      <Real unit="N.mm.s/mm" start="0.092626" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- index 651 -->
     <ScalarVariable name="ppPole1" valueReference="650" causality="parameter" variability="fixed" initial="exact" description="Pole-placement closed-loop pole 1 (A.19; slower than the observer). Not yet tuned: with these poles axis 2 is unstable on the full plant (issue 11)">

@@ -84,8 +84,8 @@ def test_controller_tracks_phantom_plant_in_fmpy(mode):
     # exact future of a 2 Hz reference with harmonics on all three axes, one
     # 0.5 ms step each. The RHMPC tracks to under 1 % of the reference's RMS
     # (issue 11; the Rust closed-loop test measures 0.19-0.63 %). PD with its
-    # default gains (10 Hz) tracks to under 40 % (a 10 Hz loop lags a 2 Hz
-    # motion with 4 and 6 Hz harmonics: 0.74 mm, 33 %, without the delay).
+    # default gains (22 Hz, damping 0.35) tracks to under 40 % (a 22 Hz loop
+    # still lags a 2 Hz motion with 4 and 6 Hz harmonics).
     # Pole placement is not tuned yet (unstable on axis 2 with its defaults).
     h, n = 0.0005, 8000
     ctrl, cmd = slave("RhmpcController", "ctrl", {"mode": mode})
