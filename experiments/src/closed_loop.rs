@@ -21,8 +21,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use armc_master::simulation::Assignment;
-use armc_master::{RunOptions, SystemSpec, parallel, plot};
+use armc_master::{SystemSpec, parallel, plot};
 
 use crate::{case_systems, replay};
 
@@ -338,24 +337,11 @@ struct Scored {
 /// `system` given with its sets, that.
 fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result<Scored, String> {
     let stop = o.warmup + if o.quick { 10.0 } else { 56.0 };
-    let mut opts = RunOptions::new(out);
-    opts.stop_time = Some(stop);
-    opts.record = Some(recorded());
-    opts.instance_suffix = out
-        .file_name()
-        .map(|s| format!("-{}", s.to_string_lossy()))
-        .unwrap_or_default();
-    opts.sets = case
-        .sets
-        .iter()
-        .chain(&o.sets)
-        .map(|s| Assignment::parse(s))
-        .collect::<Result<_, _>>()
-        .map_err(err)?;
-    let outcome = armc_master::run(system, &opts);
-    if let Some(e) = outcome.error {
-        return Err(format!("{}: {e}", out.display()));
-    }
+    let sets: Vec<&String> = case.sets.iter().chain(&o.sets).collect();
+    let summary = crate::run_into(system, out, &sets, |r| {
+        r.stop_time = Some(stop);
+        r.record = Some(recorded());
+    })?;
     let results = out.join("results.csv");
     let ten = metrics(&results, o.warmup, o.warmup + 10.0)?;
     let all = if o.quick {
@@ -366,8 +352,8 @@ fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result
     Ok(Scored {
         ten,
         all,
-        wall: outcome.summary.wall_time_s,
-        real_time_factor: outcome.summary.real_time_factor,
+        wall: summary.wall_time_s,
+        real_time_factor: summary.real_time_factor,
     })
 }
 
@@ -422,83 +408,46 @@ pub const FIGURE_CASE: &str = "RHMPC, ECG period (4.4)";
 /// (estimator and controller), RHMPC-ECG, closed-loop RMS error over the
 /// first 10 s after the warm-up; `sweep.csv` and the heat map `sweep.png`.
 fn sweep(o: &Options, system: &SystemSpec) -> Result<(), String> {
-    let ps: Vec<usize> = (2..=9).collect();
-    let ts: Vec<usize> = (1..=9).map(|i| 10 * i).collect();
-    let grid: Vec<(usize, usize)> = ps
-        .iter()
-        .flat_map(|&p| ts.iter().map(move |&t| (p, t)))
-        .collect();
     let quick = Options {
         quick: true,
         ..o.clone()
     };
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let scores = parallel::map(grid.len(), o.jobs, |i| {
-        let (p, t) = grid[i];
-        let case = Case {
-            system: 0,
-            table: "sweep",
-            name: format!("p = {p}, T = {t}"),
-            sets: vec![
-                "est.mode=1".into(),
-                "ctrl.confidenceThreshold=0".into(),
-                format!("est.correctionOrder={p}"),
-                format!("est.horizon={t}"),
-                format!("ctrl.horizon={t}"),
-            ],
-            thesis: Thesis::default(),
-            arrhythmia: false,
-        };
-        let out = o.out.join(format!("sweep-p{p}-T{t}"));
-        let r = run_case(system, &case, &quick, &out);
-        let _ = std::fs::remove_file(out.join("results.csv"));
-        let k = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
-        eprintln!(
-            "closed-loop sweep [{k}/{}] p = {p}, T = {t}: {}",
-            grid.len(),
-            match &r {
-                Ok(s) => format!("{:.4} mm", s.ten.rms),
-                Err(e) => e.clone(),
-            }
-        );
-        r
-    });
-    let mut csv = String::from("p,T,rms_mm,effort_nmm,error\n");
-    let mut z = vec![vec![f64::NAN; ts.len()]; ps.len()];
-    let mut best: Option<(f64, usize, usize)> = None;
-    for (i, &(p, t)) in grid.iter().enumerate() {
-        match &scores[i] {
-            Ok(s) => {
-                let _ = writeln!(csv, "{p},{t},{},{},", s.ten.rms, s.ten.effort);
-                z[p - 2][t / 10 - 1] = s.ten.rms;
-                if best.is_none_or(|b| s.ten.rms < b.0) {
-                    best = Some((s.ten.rms, p, t));
-                }
-            }
-            Err(e) => {
-                let _ = writeln!(csv, "{p},{t},,,\"{}\"", e.replace('"', "'"));
-            }
-        }
-    }
-    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
-    let path = o.out.join("sweep.csv");
-    std::fs::write(&path, csv).map_err(|e| format!("{}: {e}", path.display()))?;
-    let png = o.out.join("sweep.png");
-    crate::heatmap::draw(
-        &png,
+    let failed = crate::fig_5_1::sweep(
+        &o.out,
+        o.jobs,
         "RHMPC-ECG closed loop: RMS error (mm) against p and T (Fig 5.1)",
-        &ps,
-        &ts,
-        &z,
+        &["effort_nmm"],
+        "; the thesis chose p = 6, T = 50",
+        |p, t| {
+            let case = Case {
+                system: 0,
+                table: "sweep",
+                name: format!("p = {p}, T = {t}"),
+                sets: vec![
+                    "est.mode=1".into(),
+                    "ctrl.confidenceThreshold=0".into(),
+                    format!("est.correctionOrder={p}"),
+                    format!("est.horizon={t}"),
+                    format!("ctrl.horizon={t}"),
+                ],
+                thesis: Thesis::default(),
+                arrhythmia: false,
+            };
+            let out = o.out.join(format!("sweep-p{p}-T{t}"));
+            let r = run_case(system, &case, &quick, &out);
+            let _ = std::fs::remove_file(out.join("results.csv"));
+            let k = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+            eprintln!(
+                "closed-loop sweep [{k}/72] p = {p}, T = {t}: {}",
+                match &r {
+                    Ok(s) => format!("{:.4} mm", s.ten.rms),
+                    Err(e) => e.clone(),
+                }
+            );
+            r.map(|s| vec![s.ten.rms, s.ten.effort])
+        },
     )?;
-    if let Some((rms, p, t)) = best {
-        println!(
-            "sweep: best p = {p}, T = {t} ({rms:.4} mm; the thesis chose p = 6, T = 50); {} and {}",
-            path.display(),
-            png.display()
-        );
-    }
-    let failed = scores.iter().filter(|s| s.is_err()).count();
     if failed > 0 {
         return Err(format!("{failed} sweep runs failed (see sweep.csv)"));
     }

@@ -18,10 +18,9 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use armc_master::simulation::Assignment;
-use armc_master::{RunOptions, SystemSpec, parallel, plot};
+use armc_master::{SystemSpec, parallel, plot};
 
-use crate::{heatmap, replay};
+use crate::replay;
 
 const AXES: [&str; 3] = ["X", "Y", "Z"];
 /// Recording interval in samples.
@@ -186,23 +185,11 @@ pub fn run_scored(
     t: usize,
     warmup: f64,
 ) -> Result<Score, String> {
-    let mut opts = RunOptions::new(out);
-    opts.stop_time = Some(stop_time);
-    opts.output_interval = Some(RECORD_EVERY as f64 * STEP);
-    opts.record = Some(recorded(t));
-    opts.instance_suffix = out
-        .file_name()
-        .map(|s| format!("-{}", s.to_string_lossy()))
-        .unwrap_or_default();
-    opts.sets = sets
-        .iter()
-        .map(|s| Assignment::parse(s))
-        .collect::<Result<_, _>>()
-        .map_err(err)?;
-    let outcome = armc_master::run(system, &opts);
-    if let Some(e) = outcome.error {
-        return Err(format!("{}: {e}", out.display()));
-    }
+    crate::run_into(system, out, &sets.iter().collect::<Vec<_>>(), |o| {
+        o.stop_time = Some(stop_time);
+        o.output_interval = Some(RECORD_EVERY as f64 * STEP);
+        o.record = Some(recorded(t));
+    })?;
     score(&out.join("results.csv"), t, warmup)
 }
 
@@ -340,59 +327,25 @@ pub fn bench(o: &Options) -> Result<(), String> {
 /// The Fig 5.1 grid for the constant mode (as in the thesis, without delay
 /// compensation): p = 2..9 against T = 10..90.
 fn sweep(o: &Options, system: &SystemSpec, d: &DataSet) -> Result<(), String> {
-    let ps: Vec<usize> = (2..=9).collect();
-    let ts: Vec<usize> = (1..=9).map(|i| 10 * i).collect();
-    let grid: Vec<(usize, usize)> = ps
-        .iter()
-        .flat_map(|&p| ts.iter().map(move |&t| (p, t)))
-        .collect();
-    let scores = parallel::map(grid.len(), o.jobs, |i| {
-        let (p, t) = grid[i];
-        let mut sets = d.sets.clone();
-        sets.extend([
-            "est.mode=0".to_string(),
-            "est.delayCompensation=false".into(),
-            format!("est.correctionOrder={p}"),
-            format!("est.horizon={t}"),
-            format!("heart.previewLength={}", (t + 1).min(200)),
-        ]);
-        sets.extend(o.sets.iter().cloned());
-        let out = o.out.join(format!("sweep-p{p}-T{t}"));
-        run_scored(system, &sets, &out, o.stop_time, t, o.warmup)
-    });
-    let mut csv = String::from("p,T,rms_mm,error\n");
-    let mut z = vec![vec![f64::NAN; ts.len()]; ps.len()];
-    let mut best: Option<(f64, usize, usize)> = None;
-    for (i, &(p, t)) in grid.iter().enumerate() {
-        match &scores[i] {
-            Ok(s) => {
-                let _ = writeln!(csv, "{p},{t},{},", s.rms);
-                z[p - 2][t / 10 - 1] = s.rms;
-                if best.is_none_or(|b| s.rms < b.0) {
-                    best = Some((s.rms, p, t));
-                }
-            }
-            Err(e) => {
-                let _ = writeln!(csv, "{p},{t},,\"{}\"", e.replace('"', "'"));
-            }
-        }
-    }
-    let path = o.out.join("sweep.csv");
-    std::fs::write(&path, csv).map_err(|e| format!("{}: {e}", path.display()))?;
-    let png = o.out.join("sweep.png");
-    heatmap::draw(
-        &png,
+    crate::fig_5_1::sweep(
+        &o.out,
+        o.jobs,
         "Constant-period estimator: RMS error (mm) against p and T (Fig 5.1)",
-        &ps,
-        &ts,
-        &z,
+        &[],
+        "",
+        |p, t| {
+            let mut sets = d.sets.clone();
+            sets.extend([
+                "est.mode=0".to_string(),
+                "est.delayCompensation=false".into(),
+                format!("est.correctionOrder={p}"),
+                format!("est.horizon={t}"),
+                format!("heart.previewLength={}", (t + 1).min(200)),
+            ]);
+            sets.extend(o.sets.iter().cloned());
+            let out = o.out.join(format!("sweep-p{p}-T{t}"));
+            run_scored(system, &sets, &out, o.stop_time, t, o.warmup).map(|s| vec![s.rms])
+        },
     )?;
-    if let Some((rms, p, t)) = best {
-        println!(
-            "sweep: best p = {p}, T = {t} ({rms:.4} mm); {} and {}",
-            path.display(),
-            png.display()
-        );
-    }
     Ok(())
 }

@@ -58,20 +58,28 @@ impl Flexure {
         }
     }
 
-    /// α of (6.31): the transducer's angle to the cross's plane (design 2).
-    fn alpha(&self, eps: f64) -> f64 {
+    /// The cross's k = d (2L − 3 L_gauge) of (6.28)-(6.31) and its L (design
+    /// 2; `None` for a cantilever).
+    fn cross_k(&self) -> Option<(f64, f64)> {
         match *self {
             Flexure::Cross {
-                length: l,
+                length,
                 gauge,
-                thickness: d,
+                thickness,
                 ..
-            } => {
-                // tan α = d (2L − 3 L_gauge) / (ε L²), α ∈ (0, π): the three
-                // cases of (6.31) at once
-                (d * (2.0 * l - 3.0 * gauge)).atan2(eps * l * l)
-            }
-            Flexure::Cantilever { .. } => std::f64::consts::FRAC_PI_2,
+            } => Some((thickness * (2.0 * length - 3.0 * gauge), length)),
+            Flexure::Cantilever { .. } => None,
+        }
+    }
+
+    /// α of (6.31): the transducer's angle to the cross's plane (design 2;
+    /// π/2, upright, for a cantilever).
+    fn alpha(&self, eps: f64) -> f64 {
+        match self.cross_k() {
+            // tan α = d (2L − 3 L_gauge) / (ε L²), α ∈ (0, π): the three cases
+            // of (6.31) at once
+            Some((k, l)) => k.atan2(eps * l * l),
+            None => std::f64::consts::FRAC_PI_2,
         }
     }
 
@@ -81,19 +89,14 @@ impl Flexure {
     pub fn strain(&self, x: f64, dz: f64) -> Option<f64> {
         match *self {
             Flexure::Cantilever { .. } => Some(x / self.displacement(1.0, dz)),
-            Flexure::Cross {
-                length: l,
-                gauge,
-                thickness: d,
-                tip_length,
-                ..
-            } => {
+            Flexure::Cross { tip_length, .. } => {
+                let (k, l) = self.cross_k()?;
                 let c = x / (tip_length + dz); // cos α
                 if c.abs() >= 1.0 {
                     return None;
                 }
                 // ε = d (2L − 3 L_gauge) / (L² tan α), tan α = √(1 − c²) / c
-                Some(d * (2.0 * l - 3.0 * gauge) * c / (l * l * (1.0 - c * c).sqrt()))
+                Some(k * c / (l * l * (1.0 - c * c).sqrt()))
             }
         }
     }
@@ -111,15 +114,10 @@ impl Flexure {
                 // the slope at the free end (6.17) carries the extension sideways
                 eps * l * l / (d * gauge),
             ),
-            Flexure::Cross {
-                length: l,
-                gauge,
-                thickness: d,
-                tip_length,
-                ..
-            } => {
+            Flexure::Cross { tip_length, .. } => {
                 let a = self.alpha(eps);
-                let k = d * (2.0 * l - 3.0 * gauge);
+                // (always Some for a cross)
+                let (k, l) = self.cross_k().unwrap_or_default();
                 let l2 = l * l;
                 // dα/dε = −k L² / (k² + ε² L⁴)
                 let da = -k * l2 / (k * k + eps * eps * l2 * l2);

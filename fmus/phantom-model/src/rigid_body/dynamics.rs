@@ -144,6 +144,24 @@ impl Dynamics {
         )
     }
 
+    /// M(θ)⁻¹, by the same block formulas as [`Dynamics::solve_mass`].
+    pub fn inverse_mass(&self, q: &Vector3<f64>) -> Matrix3<f64> {
+        let m = self.mass_matrix(q);
+        let det = m[(1, 1)] * m[(2, 2)] - m[(1, 2)] * m[(1, 2)];
+        let off = -m[(1, 2)] / det;
+        Matrix3::new(
+            1.0 / m[(0, 0)],
+            0.0,
+            0.0,
+            0.0,
+            m[(2, 2)] / det,
+            off,
+            0.0,
+            off,
+            m[(1, 1)] / det,
+        )
+    }
+
     /// The joint accelerations θ̈ = M⁻¹ (τ − C θ̇ − N) under joint torques `tau` (N·m).
     pub fn acceleration(
         &self,

@@ -61,12 +61,8 @@ pub fn coulomb_friction(
 ) -> (Vector3<f64>, [bool; 3]) {
     // θ̇* = θ̇ + h M⁻¹ (τ − C θ̇ − N): the velocity without friction.
     let v_free = s.qd + d.acceleration(&s.q, &s.qd, tau) * h;
-    // W = M⁻¹, column by column.
-    let w = [0, 1, 2].map(|j| {
-        let mut e = Vector3::zeros();
-        e[j] = 1.0;
-        d.solve_mass(&s.q, &e)
-    });
+    // W = M⁻¹ (the mass matrix evaluated once).
+    let w = d.inverse_mass(&s.q);
     let mut f = Vector3::<f64>::zeros();
     let mut held = [false; 3];
     for _sweep in 0..60 {
@@ -77,12 +73,12 @@ pub fn coulomb_friction(
             }
             // θ̇⁺_j without joint j's own friction.
             let mut v = v_free[j];
-            for (k, wk) in w.iter().enumerate() {
+            for k in 0..3 {
                 if k != j {
-                    v -= h * wk[j] * f[k];
+                    v -= h * w[(j, k)] * f[k];
                 }
             }
-            let wjj = w[j][j];
+            let wjj = w[(j, j)];
             // The torque that stops joint j this step, clipped to the friction level.
             let stop = v / (h * wjj);
             let fj = stop.clamp(-limit[j], limit[j]);

@@ -232,3 +232,18 @@ fn identified_and_published_gains() {
         assert!((got / want - 1.0).abs() < 5e-3, "{got} vs {want}");
     }
 }
+
+/// The inverse mass matrix is M⁻¹ and equals solve_mass column by column.
+#[test]
+fn inverse_mass_is_the_inverse() {
+    let d = Dynamics::new(&P, 0.006519, G);
+    for q in configurations(50) {
+        let w = d.inverse_mass(&q);
+        assert!((w * d.mass_matrix(&q) - Matrix3::identity()).amax() < 1e-12);
+        for j in 0..3 {
+            let mut e = Vector3::zeros();
+            e[j] = 1.0;
+            assert_eq!(d.solve_mass(&q, &e), w.column(j).into_owned());
+        }
+    }
+}
