@@ -1910,8 +1910,8 @@
     <ScalarVariable name="noiseStd" valueReference="622" causality="parameter" variability="fixed" initial="exact" description="Measurement noise per axis (standard deviation); 0.17 mm leaves 0.27 mm RMS above 26 Hz at 257 Hz, as in section 2.2">
       <Real unit="mm" start="0.17" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="outlierRate" valueReference="623" causality="parameter" variability="fixed" initial="exact" description="Sonomicrometer outliers (echoes) per second">
-      <Real unit="1/s" start="0" min="0" max="100"/>
+    <ScalarVariable name="outlierRate" valueReference="623" causality="parameter" variability="fixed" initial="exact" description="Sonomicrometer outliers (echoes) per second: single samples off by outlierMagnitude in a random direction. The thesis's data had such jumps but no count is given; 0.1 puts about six into 56 s">
+      <Real unit="1/s" start="0.1" min="0" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="outlierMagnitude" valueReference="624" causality="parameter" variability="fixed" initial="exact" description="Size of an outlier jump (the dissertation mentions 5 mm jumps)">
       <Real unit="mm" start="5" min="0" max="100"/>
@@ -1919,8 +1919,8 @@
     <ScalarVariable name="ectopicRate" valueReference="625" causality="parameter" variability="fixed" initial="exact" description="Probability of a beat being a premature ventricular beat">
       <Real unit="1" start="0" min="0" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="sampleRate" valueReference="626" causality="parameter" variability="fixed" initial="exact" description="Sample rate of the underlying data (257 Hz, section 2.2); a replayed record uses its own">
-      <Real unit="Hz" start="257" min="10" max="10000"/>
+    <ScalarVariable name="sampleRate" valueReference="626" causality="parameter" variability="fixed" initial="exact" description="Sample rate of the underlying data: 256.9375 Hz, which 8x interpolation takes to the 2055.5 Hz of Table 5.4 (section 2.2 rounds it to 257 Hz, Table 5.3 to 256.9); a replayed record uses its own">
+      <Real unit="Hz" start="256.9375" min="10" max="10000"/>
     </ScalarVariable>
     <ScalarVariable name="previewStep" valueReference="627" causality="parameter" variability="fixed" initial="exact" description="Spacing of the preview samples (the controller period, 0.5 ms)">
       <Real unit="s" start="0.0005" min="1e-05" max="1"/>
@@ -1928,8 +1928,8 @@
     <ScalarVariable name="seed" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Seed of every random part">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="interpolation" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Delivery between data samples: 0 hold, 1 linear, 2 cubic (Catmull-Rom)">
-      <Integer start="2" min="0" max="2"/>
+    <ScalarVariable name="interpolation" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Delivery between data samples: 0 hold, 1 linear, 2 cubic (Catmull-Rom), 3 extrapolate (the line through the two latest samples; causal like hold, where linear reads one sample ahead and cubic two)">
+      <Integer start="2" min="0" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="previewLength" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Number of preview samples computed (up to 200)">
       <Integer start="0" min="0" max="200"/>
@@ -1948,6 +1948,9 @@
     </ScalarVariable>
     <ScalarVariable name="ectopic" valueReference="0" causality="output" variability="discrete" initial="calculated" description="Ground truth: the current beat is a premature ventricular beat">
       <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="playbackRate" valueReference="628" causality="parameter" variability="fixed" initial="exact" description="Data seconds per simulated second (1: in real time). 2000/2055.5 plays data resampled to 2055.5 Hz one sample per 0.5 ms tick, the reading of Table 5.4 that slows heart and breathing by 2.7 %">
+      <Real unit="1" start="1" min="0.01" max="100"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -2642,20 +2642,20 @@
       <Real unit="N.mm.s/mm" start="0.092626" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- index 651 -->
-    <ScalarVariable name="ppPole1" valueReference="650" causality="parameter" variability="fixed" initial="exact" description="Pole-placement closed-loop pole 1 (A.19; slower than the observer). Not yet tuned: with these poles axis 2 is unstable on the full plant (issue 11)">
-      <Real unit="1" start="0.97" min="-0.999" max="0.999"/>
+    <ScalarVariable name="ppFrequency" valueReference="650" causality="parameter" variability="fixed" initial="exact" description="Pole placement (A.8-A.19): natural frequency of the closed-loop rigid-body pole pair, s = -zeta w +- i w sqrt(1 - zeta^2), z = exp(s h). Tuned on synthetic seed 2 (10 s, exact reference): the error falls as the pair gets faster and less damped, 28 Hz is unstable; 24 Hz with damping 0.3 keeps a 15 % frequency margin and a damping a real arm tolerates">
+      <Real unit="Hz" start="24" min="0.01" max="1000"/>
     </ScalarVariable>
     <!-- index 652 -->
-    <ScalarVariable name="ppPole2" valueReference="651" causality="parameter" variability="fixed" initial="exact" description="Pole-placement closed-loop pole 2">
-      <Real unit="1" start="0.975" min="-0.999" max="0.999"/>
+    <ScalarVariable name="ppDamping" valueReference="651" causality="parameter" variability="fixed" initial="exact" description="Pole placement: damping ratio of the rigid-body pair (1 or more: two real poles)">
+      <Real unit="1" start="0.3" min="0.01" max="100"/>
     </ScalarVariable>
     <!-- index 653 -->
-    <ScalarVariable name="ppPole3" valueReference="652" causality="parameter" variability="fixed" initial="exact" description="Pole-placement closed-loop pole 3">
-      <Real unit="1" start="0.98" min="-0.999" max="0.999"/>
+    <ScalarVariable name="ppModeDamping" valueReference="652" causality="parameter" variability="fixed" initial="exact" description="Pole placement: damping ratio given to the resonance the reduced model keeps, at its own natural frequency (88.4, 30.8, 33.9 Hz on axes 1-3); moving it excites the modes the reduction left out">
+      <Real unit="1" start="0.05" min="0.001" max="100"/>
     </ScalarVariable>
     <!-- index 654 -->
-    <ScalarVariable name="ppPole4" valueReference="653" causality="parameter" variability="fixed" initial="exact" description="Pole-placement closed-loop pole 4">
-      <Real unit="1" start="0.985" min="-0.999" max="0.999"/>
+    <ScalarVariable name="ppModeFrequency" valueReference="653" causality="parameter" variability="fixed" initial="exact" description="Pole placement: the resonance's closed-loop natural frequency as a multiple of its open-loop one (1 keeps it where it is)">
+      <Real unit="1" start="1" min="0.01" max="100"/>
     </ScalarVariable>
     <!-- index 655 -->
     <ScalarVariable name="torqueLimit1" valueReference="654" causality="parameter" variability="fixed" initial="exact" description="Torque saturation of axis 1 (N.mm; about 1.7 N.m peak at the joint, NOTES section 5)">

@@ -41,7 +41,8 @@ pub struct Options {
     /// The 10 s cases only (for CI).
     #[arg(long)]
     quick: bool,
-    /// Only the cases whose name contains one of these (repeatable).
+    /// Only the case of this name, or the cases whose name contains it
+    /// (repeatable).
     #[arg(long)]
     only: Vec<String>,
     /// Warm-up before scoring (s).
@@ -117,53 +118,126 @@ fn s(v: &[&str]) -> Vec<String> {
     v.iter().map(|x| x.to_string()).collect()
 }
 
+/// Thesis figures (10 s RMS, 56 s RMS, 10 s effort).
+fn thesis(rms10: f64, rms56: f64, effort10: Option<f64>) -> Thesis {
+    Thesis {
+        rms10: Some(rms10),
+        rms56: Some(rms56),
+        effort10,
+    }
+}
+
+/// The thesis's three data sets (5.1) as HeartMotion and the estimator make
+/// them: the table, its title, what each sets, and the simulation figures of
+/// exact / constant / ECG (efforts only where the thesis's tables are legible).
+fn data_sets(zero_phase: &Path) -> [(&'static str, &'static str, Vec<String>, [Thesis; 3]); 3] {
+    [
+        (
+            "5.2",
+            "Table 5.2: data set (a), filtered offline with zero group delay (forward-backward), cubic to 2 kHz",
+            vec![
+                "heart.interpolation=2".into(),
+                format!("est.zeroPhaseFile={}", zero_phase.display()),
+            ],
+            [
+                thesis(0.302, 0.295, None),
+                thesis(0.718, 0.726, None),
+                thesis(0.524, 0.533, None),
+            ],
+        ),
+        (
+            "5.3",
+            "Table 5.3: data set (b), raw 256.94 Hz samples extrapolated online to 2 kHz (HeartMotion `interpolation = 3`), filtered online",
+            vec!["heart.interpolation=3".into()],
+            [
+                thesis(0.282, 0.280, None),
+                thesis(0.644, 0.660, None),
+                thesis(0.502, 0.520, None),
+            ],
+        ),
+        (
+            "5.4",
+            "Table 5.4: data set (c), cubic (Catmull-Rom) to 2055.5 Hz, read at the 2 kHz loop's own times, filtered online",
+            Vec::new(),
+            [
+                thesis(0.276, 0.275, Some(17.1)),
+                thesis(0.640, 0.656, Some(22.5)),
+                thesis(0.491, 0.503, Some(19.4)),
+            ],
+        ),
+    ]
+}
+
+/// Data set (a)'s recording: HeartMotion's raw samples, which the estimator
+/// filters forward and backward.
+fn zero_phase_file(o: &Options) -> PathBuf {
+    std::path::absolute(o.out.join("data-set-a").join("results.csv"))
+        .unwrap_or_else(|_| o.out.join("data-set-a").join("results.csv"))
+}
+
+/// The suffix that names a case of data set `table` (none for Table 5.4's,
+/// the default data).
+fn data_set_suffix(table: &str) -> &'static str {
+    match table {
+        "5.2" => ", data set (a)",
+        "5.3" => ", data set (b)",
+        _ => "",
+    }
+}
+
 fn cases(o: &Options) -> Vec<Case> {
     let rigid = ["plant.model=rigid_body", "ctrl.rigidBodyCompensation=true"];
-    let mut v = vec![
-        Case {
+    // Both past-cycle estimators read the past cycle ahead by the noise
+    // filter's delay (the estimator's default); the thesis's own form, without
+    // it, follows on data set (c).
+    let estimators = [
+        ("RHMPC, exact reference", "est.mode=3"),
+        ("RHMPC, constant period (4.1)-(4.3)", "est.mode=0"),
+        ("RHMPC, ECG period (4.4)", "est.mode=1"),
+        ("RHMPC, adaptive template (ours)", "est.mode=2"),
+    ];
+    let mut v = Vec::new();
+    for (table, _, data, figures) in data_sets(&zero_phase_file(o)) {
+        for (k, (name, mode)) in estimators.iter().enumerate() {
+            let mut sets = data.clone();
+            sets.push(mode.to_string());
+            v.push(Case {
+                system: 0,
+                table,
+                name: format!("{name}{}", data_set_suffix(table)),
+                sets,
+                thesis: figures.get(k).copied().unwrap_or_default(),
+                arrhythmia: false,
+            });
+        }
+    }
+    for (name, mode) in [&estimators[1], &estimators[2]] {
+        v.push(Case {
             system: 0,
             table: "5.4",
-            name: "RHMPC, exact reference".into(),
-            sets: s(&["est.mode=3"]),
-            thesis: Thesis {
-                rms10: Some(0.276),
-                rms56: Some(0.275),
-                effort10: Some(17.1),
-            },
-            arrhythmia: false,
-        },
-        Case {
-            system: 0,
-            table: "5.4",
-            name: "RHMPC, constant period (4.1)-(4.3)".into(),
-            sets: s(&["est.mode=0", "est.delayCompensation=false"]),
-            thesis: Thesis {
-                rms10: Some(0.640),
-                rms56: Some(0.656),
-                effort10: Some(22.5),
-            },
-            arrhythmia: false,
-        },
-        Case {
-            system: 0,
-            table: "5.4",
-            name: "RHMPC, ECG period (4.4)".into(),
-            sets: s(&["est.mode=1"]),
-            thesis: Thesis {
-                rms10: Some(0.491),
-                rms56: Some(0.503),
-                effort10: Some(19.4),
-            },
-            arrhythmia: false,
-        },
-        Case {
-            system: 0,
-            table: "5.4",
-            name: "RHMPC, adaptive template (ours)".into(),
-            sets: s(&["est.mode=2"]),
+            name: format!("{name}, thesis form (no delay compensation)"),
+            sets: vec![mode.to_string(), "est.delayCompensation=false".into()],
             thesis: Thesis::default(),
             arrhythmia: false,
-        },
+        });
+    }
+    // How 2055.5 Hz data met a 2 kHz controller, the other reading: one
+    // sample per 0.5 ms tick, so the recording plays 2.7 % slow.
+    for (name, mode) in [&estimators[1], &estimators[2]] {
+        let sets = vec![
+            mode.to_string(),
+            format!("heart.playbackRate={}", 2000.0 / 2055.5),
+        ];
+        v.push(Case {
+            system: 0,
+            table: "tick",
+            name: format!("{name}, one 2055.5 Hz sample per tick"),
+            sets,
+            thesis: Thesis::default(),
+            arrhythmia: false,
+        });
+    }
+    v.extend([
         Case {
             system: 0,
             table: "A.1",
@@ -188,7 +262,7 @@ fn cases(o: &Options) -> Vec<Case> {
             },
             arrhythmia: false,
         },
-    ];
+    ]);
     for (law, mode, est) in [("PD", "1", "3"), ("RHMPC-ECG", "0", "1")] {
         for (label, payload) in [("bare", "0"), ("6.519 g payload", "0.006519")] {
             let mut sets = s(&rigid);
@@ -249,7 +323,20 @@ fn cases(o: &Options) -> Vec<Case> {
         c.sets.push("ctrl.confidenceThreshold=0".into());
     }
     if !o.only.is_empty() {
-        v.retain(|c| o.only.iter().any(|p| c.name.contains(p.as_str())));
+        // A pattern that names a case exactly selects that case alone.
+        let picks = |c: &Case, p: &String| {
+            if v.iter().any(|d| &d.name == p) {
+                &c.name == p
+            } else {
+                c.name.contains(p.as_str())
+            }
+        };
+        let keep: Vec<bool> = v
+            .iter()
+            .map(|c| o.only.iter().any(|p| picks(c, p)))
+            .collect();
+        let mut keep = keep.into_iter();
+        v.retain(|_| keep.next().unwrap_or(false));
     }
     v
 }
@@ -401,6 +488,36 @@ fn figures(results: &Path, dir: &Path, t0: f64) -> Result<Vec<PathBuf>, String> 
     Ok(written)
 }
 
+/// Records data set (a)'s raw samples: HeartMotion alone at its data rate
+/// (`systems/heart_samples.ssd`, hold: the samples themselves), with the
+/// `heart.*` assignments of `--set`, for `stop` s and one more.
+fn record_zero_phase_file(o: &Options, stop: f64) -> Result<PathBuf, String> {
+    let path = zero_phase_file(o);
+    let dir = path.parent().unwrap_or(&o.out).to_path_buf();
+    let system_path = crate::workspace_root().join("systems/heart_samples.ssd");
+    let system = armc_master::load(&system_path).map_err(err)?;
+    let sets: Vec<&String> = o.sets.iter().filter(|s| s.starts_with("heart.")).collect();
+    if sets.iter().any(|s| s.starts_with("heart.sampleRate=")) {
+        return Err(
+            "data set (a) is recorded one step per sample at systems/heart_samples.ssd's step \
+             (HeartMotion's default rate); with --set heart.sampleRate, leave out the data set (a) \
+             cases (--only)"
+                .into(),
+        );
+    }
+    // A whole number of the system's steps (the data rate), one second past `stop`.
+    let h = system
+        .step
+        .ok_or("systems/heart_motion.ssd names no step size")?;
+    let end = ((stop + 1.0) / h).ceil() * h;
+    crate::run_into(&system, &dir, &sets, |r| {
+        r.stop_time = Some(end);
+        r.record = Some(AXES.iter().map(|a| format!("heart.position{a}")).collect());
+    })
+    .map_err(|e| format!("recording data set (a): {e}"))?;
+    Ok(path)
+}
+
 /// The name of the case the default run shows and draws.
 pub const FIGURE_CASE: &str = "RHMPC, ECG period (4.4)";
 
@@ -476,6 +593,10 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         systems.push(armc_master::load(&p).map_err(err)?);
     }
     std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+    if o.write_systems.is_none() && cases.iter().any(|c| c.table == "5.2") {
+        let stop = o.warmup + if o.quick { 10.0 } else { 56.0 };
+        record_zero_phase_file(o, stop)?;
+    }
     // One SSP system per case, the case's parameters bound in it: what runs
     // is what opens elsewhere.
     let dir = o
@@ -483,10 +604,11 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         .clone()
         .unwrap_or_else(|| o.out.join("systems"));
     let mut case_systems = Vec::new();
-    // The arrhythmia cases name a data file of this machine: run, not committed.
+    // The arrhythmia and data set (a) cases name a data file of this
+    // machine: run, not written for elsewhere.
     let written: Vec<&Case> = cases
         .iter()
-        .filter(|c| o.write_systems.is_none() || !c.arrhythmia)
+        .filter(|c| o.write_systems.is_none() || !(c.arrhythmia || c.table == "5.2"))
         .collect();
     for c in written {
         let base = &systems[c.system];
@@ -561,10 +683,16 @@ fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> Str
          Thesis: its simulation figures.\n",
         o.warmup
     );
-    for (table, title) in [
-        ("5.4", "Table 5.4: RHMPC on data set (c)"),
-        ("A.1", "Table A.1: PD and pole placement"),
-    ] {
+    let mut titles: Vec<(&str, &str)> = data_sets(Path::new(""))
+        .iter()
+        .map(|(table, title, _, _)| (*table, *title))
+        .collect();
+    titles.push(("A.1", "Table A.1: PD and pole placement, data set (c)"));
+    titles.push((
+        "tick",
+        "Data set (c) played one 2055.5 Hz sample per 0.5 ms tick (heart and breathing 2.7 % slower: the other reading of Table 5.4)",
+    ));
+    for (table, title) in titles {
         if !cases.iter().any(|c| c.table == table) {
             continue;
         }

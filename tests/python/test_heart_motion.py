@@ -100,3 +100,35 @@ def test_mitdb_119_replay_gives_the_record_and_its_beats(tmp_path):
     excursions, flags = np.array(excursions), np.array(flags)
     if flags.any() and (~flags.astype(bool)).any():
         assert excursions[flags == 1].mean() < excursions[flags == 0].mean()
+
+
+def test_playback_rate_and_causal_extrapolation_under_fmpy():
+    """fmpy's simulate_fmu on the FMU alone. At playbackRate 0.5 the motion at
+    simulated time 2t is the motion at t in real time, and the ground-truth R
+    times are in simulated time (twice as late). Extrapolation (interpolation
+    3) between samples j and j + 1 continues the line through samples j - 1
+    and j (the samples are read with hold at the data rate)."""
+    from fmpy import simulate_fmu
+
+    from conftest import fmu_path
+
+    fmu = str(fmu_path("HeartMotion"))
+    out = ["positionX", "positionY", "positionZ", "lastRTime"]
+    hold = {"interpolation": 0, "outlierRate": 0.0}
+    fs = 2055.5 / 8
+    real = simulate_fmu(fmu, stop_time=4.0, step_size=1.0 / fs, output_interval=1.0 / fs, output=out,
+                        start_values=hold)
+    slow = simulate_fmu(fmu, stop_time=8.0, step_size=2.0 / fs, output_interval=2.0 / fs, output=out,
+                        start_values={**hold, "playbackRate": 0.5})
+    assert len(real) == len(slow) > 1000
+    for c in out[:3]:
+        np.testing.assert_allclose(slow[c], real[c], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(slow["lastRTime"][slow["lastRTime"] >= 0],
+                               2 * real["lastRTime"][real["lastRTime"] >= 0], rtol=1e-12)
+    # Extrapolation at a quarter of the way between samples, against the
+    # line through the two samples before.
+    ext = simulate_fmu(fmu, stop_time=4.0, step_size=0.25 / fs, output_interval=0.25 / fs, output=out[:3],
+                       start_values={"interpolation": 3, "outlierRate": 0.0})
+    x = real["positionX"]
+    j = np.arange(2, len(x) - 1)
+    np.testing.assert_allclose(ext["positionX"][4 * j + 1], x[j] + 0.25 * (x[j] - x[j - 1]), atol=1e-9)

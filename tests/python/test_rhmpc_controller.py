@@ -73,12 +73,15 @@ def slave(model, name, ints=None):
     return s, md
 
 
+BOUND_PP = 0.1
+
+
 def reference(t):
     w = 2 * np.pi * 2.0
     return 3 * np.sin(w * t) + np.sin(2 * w * t + 0.5) + 0.3 * np.sin(3 * w * t + 1)
 
 
-@pytest.mark.parametrize("mode", [0, 1])
+@pytest.mark.parametrize("mode", [0, 1, 2])
 def test_controller_tracks_phantom_plant_in_fmpy(mode):
     # fmpy's FMU2Slave as the master: RhmpcController and PhantomPlant, the
     # exact future of a 2 Hz reference with harmonics on all three axes, one
@@ -86,7 +89,10 @@ def test_controller_tracks_phantom_plant_in_fmpy(mode):
     # (issue 11; the Rust closed-loop test measures 0.19-0.63 %). PD with its
     # default gains (22 Hz, damping 0.35) tracks to under 40 % (a 22 Hz loop
     # still lags a 2 Hz motion with 4 and 6 Hz harmonics).
-    # Pole placement is not tuned yet (unstable on axis 2 with its defaults).
+    # Pole placement with its defaults (rigid-body pair at 24 Hz, damping 0.3,
+    # the kept resonance at its own frequency with damping 0.05) is stable on
+    # the full plant and tracks to under 10 % (6.5 % measured: it has no
+    # preview, but a light damping keeps its phase lag at 2-6 Hz small).
     h, n = 0.0005, 8000
     ctrl, cmd = slave("RhmpcController", "ctrl", {"mode": mode})
     plant, pmd = slave("PhantomPlant", "plant")
@@ -111,5 +117,5 @@ def test_controller_tracks_phantom_plant_in_fmpy(mode):
             ref.append(reference(t))
     rms = np.sqrt(np.mean(np.square(err), axis=0))
     motion = np.sqrt(np.mean(np.square(ref)))
-    bound = 0.01 if mode == 0 else 0.4
+    bound = {0: 0.01, 1: 0.4, 2: BOUND_PP}[mode]
     assert np.all(rms < bound * motion), (mode, rms, motion)

@@ -28,6 +28,13 @@ pub struct HeartMotion {
     interpolation: Interpolation,
     preview_length: usize,
     preview_step: f64,
+    /// Data seconds per simulated second.
+    rate: f64,
+}
+
+/// A ground-truth data time `td` (s) in simulated time (negative: none).
+fn sim_time(td: f64, rate: f64) -> f64 {
+    if td < 0.0 { td } else { td / rate }
 }
 
 const POSITION: [RealRef; 3] = [vr::POSITIONX, vr::POSITIONY, vr::POSITIONZ];
@@ -68,6 +75,15 @@ fn config(v: &Values) -> Result<Config, String> {
     })
 }
 
+fn playback_rate(v: &Values) -> Result<f64, String> {
+    let r = v[vr::PLAYBACKRATE];
+    if r.is_finite() && r > 0.0 {
+        Ok(r)
+    } else {
+        Err(format!("playbackRate = {r} must be positive"))
+    }
+}
+
 impl HeartMotion {
     fn build(&self, v: &Values) -> Result<Generator, String> {
         let c = config(v)?;
@@ -99,6 +115,7 @@ impl Model for HeartMotion {
             interpolation: Interpolation::Cubic,
             preview_length: 0,
             preview_step: 0.0005,
+            rate: 1.0,
         })
     }
 
@@ -111,10 +128,11 @@ impl Model for HeartMotion {
                 "the start time {time} s is negative; the motion starts at t = 0"
             ));
         }
-        self.interpolation = Interpolation::from_code(v[vr::INTERPOLATION])
-            .ok_or("interpolation must be 0, 1 or 2")?;
+        self.interpolation =
+            Interpolation::from_code(v[vr::INTERPOLATION]).ok_or(Interpolation::CODES)?;
         self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
         self.preview_step = v[vr::PREVIEWSTEP];
+        self.rate = playback_rate(v)?;
         self.time = time;
         *self.generator.borrow_mut() = Some(self.build(v)?);
         Ok(())
@@ -123,24 +141,25 @@ impl Model for HeartMotion {
     fn calculate_values(&self, v: &mut Values) {
         let mut g = self.generator.borrow_mut();
         let Some(g) = g.as_mut() else { return };
-        let t = self.time;
-        let s = g.at(t, self.interpolation);
+        let (t, rate) = (self.time, self.rate);
+        let s = g.at(t * rate, self.interpolation);
         for i in 0..3 {
             v[POSITION[i]] = s.position[i];
             v[BREATHING[i]] = s.breathing[i];
             v[HEARTBEAT[i]] = s.heartbeat[i];
         }
         v[vr::ECG] = s.ecg;
-        let truth = g.truth(t);
-        v[vr::LASTRTIME] = truth.last_r;
-        v[vr::LASTPTIME] = truth.last_p;
-        v[vr::LASTTTIME] = truth.last_t;
+        let truth = g.truth(t * rate);
+        v[vr::LASTRTIME] = sim_time(truth.last_r, rate);
+        v[vr::LASTPTIME] = sim_time(truth.last_p, rate);
+        v[vr::LASTTTIME] = sim_time(truth.last_t, rate);
         v[vr::CARDIACPHASE] = truth.phase;
         v[vr::BEATINDEX] = truth.beat_index.clamp(-1, i32::MAX as i64) as i32;
         v[vr::ECTOPIC] = truth.ectopic;
         for j in 0..MAX_PREVIEW {
             let p = if j < self.preview_length {
-                let f = g.at(t + (j + 1) as f64 * self.preview_step, self.interpolation);
+                let tj = t + (j + 1) as f64 * self.preview_step;
+                let f = g.at(tj * rate, self.interpolation);
                 [0, 1, 2].map(|i| f.breathing[i] + f.heartbeat[i])
             } else {
                 [0.0; 3]
@@ -155,7 +174,7 @@ impl Model for HeartMotion {
         self.time = t + h;
         if let Some(g) = self.generator.borrow_mut().as_mut() {
             // Cubic delivery at t needs the sample before the one at or before t.
-            let j = (self.time * g.sample_rate()).floor() as usize;
+            let j = (self.time * self.rate * g.sample_rate()).floor() as usize;
             g.forget_before(j.saturating_sub(2));
         }
         self.calculate_values(v);
@@ -177,9 +196,10 @@ impl Model for HeartMotion {
     fn load(&mut self, v: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
         self.time = r.f64("time")?;
         self.interpolation = Interpolation::from_code(v[vr::INTERPOLATION])
-            .ok_or_else(|| StateError("interpolation must be 0, 1 or 2".into()))?;
+            .ok_or_else(|| StateError(Interpolation::CODES.into()))?;
         self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
         self.preview_step = v[vr::PREVIEWSTEP];
+        self.rate = playback_rate(v).map_err(StateError)?;
         let generator = if r.bool("generator present")? {
             let generated = r.u64("samples generated")? as usize;
             let base = r.u64("window start")? as usize;

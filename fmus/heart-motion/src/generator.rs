@@ -51,6 +51,15 @@ pub struct Config {
     pub sample_rate: f64,
 }
 
+/// The data's sample rate (Hz): 256.94, which 8× interpolation takes to
+/// Table 5.4's 2055.5 Hz (section 2.2 rounds it to 257, Table 5.3 to 256.9).
+pub const SAMPLE_RATE: f64 = 2055.5 / 8.0;
+
+/// Outliers per second by default. The thesis's data had jumps of about
+/// 5 mm in a few milliseconds that set its maximum errors (5.2) but gives no
+/// count; 0.1 per second puts about six into a 56 s run.
+pub const OUTLIER_RATE: f64 = 0.1;
+
 impl Default for Config {
     fn default() -> Config {
         Config {
@@ -64,11 +73,11 @@ impl Default for Config {
             heartbeat_rms: 4.18,
             amplitude_modulation: 0.2,
             noise_std: 0.17,
-            outlier_rate: 0.0,
+            outlier_rate: OUTLIER_RATE,
             outlier_magnitude: 5.0,
             ectopic_rate: 0.0,
             ectopic_times: Vec::new(),
-            sample_rate: 257.0,
+            sample_rate: SAMPLE_RATE,
         }
     }
 }
@@ -484,8 +493,12 @@ impl Generator {
             return p1;
         }
         let p0 = self.sample(j.saturating_sub(1));
-        let p2 = self.sample(j + 1);
-        let p3 = self.sample(j + 2);
+        // Only the samples the kind reads: a causal kind generates none ahead.
+        let (p2, p3) = match kind.lookahead() {
+            0 => (p1, p1),
+            1 => (self.sample(j + 1), p1),
+            _ => (self.sample(j + 1), self.sample(j + 2)),
+        };
         let f = |a: f64, b: f64, c: f64, d: f64| interpolate(kind, a, b, c, d, u);
         let v3 = |g: fn(&Sample) -> [f64; 3]| {
             let (a, b, c, d) = (g(&p0), g(&p1), g(&p2), g(&p3));

@@ -16,12 +16,16 @@
 
 use std::f64::consts::PI;
 
+// The three directions spread the motion over the axes so that no axis
+// exceeds the 12 mm peak to peak of the thesis's data (6.1, [50]) while the
+// 3-D peak from the mean stays at its 12.1 mm (2.2): chosen by a random
+// search over unit vectors minimising the largest per-axis range.
 /// Systolic bump: centre and width (fractions of the cycle), direction.
-const SYSTOLE: (f64, f64, [f64; 3]) = (0.26, 0.07, [0.42, 0.52, -0.74]);
+const SYSTOLE: (f64, f64, [f64; 3]) = (0.26, 0.07, [-0.71, -0.14, 0.69]);
 /// Diastolic bump.
-const DIASTOLE: (f64, f64, [f64; 3]) = (0.60, 0.075, [-0.35, 0.62, 0.35]);
+const DIASTOLE: (f64, f64, [f64; 3]) = (0.60, 0.075, [-0.98, -0.18, -0.07]);
 /// Breathing direction (unit after normalisation), 2nd-harmonic share and phase.
-const BREATHING: ([f64; 3], f64, f64) = ([0.30, 0.62, 0.72], 0.3, 0.8);
+const BREATHING: ([f64; 3], f64, f64) = ([0.22, 0.96, -0.15], 0.3, 0.8);
 /// Weaker, slower contraction of a premature ventricular beat.
 const PVC_AMPLITUDE: f64 = 0.55;
 const PVC_WIDTH: f64 = 1.3;

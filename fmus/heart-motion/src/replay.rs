@@ -4,6 +4,8 @@
 
 use std::path::Path;
 
+use armc_iir::{Cheby2, SosCascade};
+
 use crate::beats::Beat;
 use crate::generator::{Config, Generator, Sample};
 
@@ -32,31 +34,13 @@ pub fn wfdb(c: &Config, hea: &Path, channel: &str) -> Result<Generator, String> 
         .map_err(|e| format!("{}: {e}", atr.display()))
 }
 
-/// Zero-phase Gaussian low-pass (σ = `sigma` samples), weights renormalised at
-/// the edges: the breathing part of a recorded motion.
-pub fn gaussian_smooth(x: &[f64], sigma: f64) -> Vec<f64> {
-    let r = (4.0 * sigma).ceil() as isize;
-    let w: Vec<f64> = (-r..=r)
-        .map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp())
-        .collect();
-    (0..x.len() as isize)
-        .map(|i| {
-            let (mut s, mut ws) = (0.0, 0.0);
-            for (k, wk) in (-r..=r).zip(&w) {
-                let j = i + k;
-                if j >= 0 && (j as usize) < x.len() {
-                    s += wk * x[j as usize];
-                    ws += wk;
-                }
-            }
-            s / ws
-        })
-        .collect()
+/// The breathing part of a recorded motion: the 10th-order Chebyshev type
+/// II low-pass at 1 Hz of section 5.1, run forward and backward (zero phase,
+/// as the thesis's offline-filtered data set and Figure 2.3).
+pub fn breathing_split(x: &[f64], fs: f64) -> Result<Vec<f64>, String> {
+    let sections = Cheby2::thesis_breathing(fs).design()?;
+    SosCascade::filtfilt(&sections, x)
 }
-
-/// Breathing is split off a recorded motion by a zero-phase Gaussian low-pass
-/// with σ = 0.25 s: it passes 84 % of 0.37 Hz and 0.7 % of 2 Hz.
-pub const SPLIT_SIGMA: f64 = 0.25;
 
 /// A CSV recording: columns `time`, `x`, `y`, `z`, optional `ecg`, uniformly sampled.
 pub fn csv(c: &Config, path: &Path) -> Result<Generator, String> {
@@ -133,10 +117,11 @@ pub fn csv(c: &Config, path: &Path) -> Result<Generator, String> {
     let fs = 1.0 / dt;
     let axis = |i: usize| -> Vec<f64> { rows.iter().map(|r| r[i]).collect() };
     let (x, y, z) = (axis(1), axis(2), axis(3));
-    let smooth: Vec<Vec<f64>> = [&x, &y, &z]
+    let smooth = [&x, &y, &z]
         .iter()
-        .map(|v| gaussian_smooth(v, SPLIT_SIGMA * fs))
-        .collect();
+        .map(|v| breathing_split(v, fs))
+        .collect::<Result<Vec<_>, String>>()
+        .map_err(|e| err(format!("separating the breathing: {e}")))?;
     let samples = (0..rows.len())
         .map(|k| {
             let position = [x[k], y[k], z[k]];
@@ -157,19 +142,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn smoothing_keeps_constants_and_means() {
-        let x = vec![3.0; 50];
-        assert!(
-            gaussian_smooth(&x, 4.0)
-                .iter()
-                .all(|v| (v - 3.0).abs() < 1e-12)
-        );
-        let step: Vec<f64> = (0..100).map(|k| if k < 50 { 0.0 } else { 1.0 }).collect();
-        let s = gaussian_smooth(&step, 3.0);
-        assert!(
-            (s[49] + s[50] - 1.0).abs() < 1e-9,
-            "symmetric about the step"
-        );
+    fn the_split_keeps_breathing_and_removes_the_heartbeat() {
+        // The Chebyshev II at 1 Hz, forward and backward: |H|² is 1 at
+        // 0.37 Hz (section 2.2's breathing) and 0.02695 at 2 Hz (the
+        // heartbeat; scipy.signal.sosfreqz of cheby2(10, 10, 1, fs=fs),
+        // squared); zero phase, so no delay. scipy's sosfiltfilt leaves
+        // 0.1388 mm here.
+        let fs = 256.9375;
+        let n = (60.0 * fs) as usize;
+        let w = |f: f64, k: usize| (2.0 * std::f64::consts::PI * f * k as f64 / fs).sin();
+        let x: Vec<f64> = (0..n).map(|k| 3.0 * w(0.37, k) + 4.0 * w(2.0, k)).collect();
+        let b = breathing_split(&x, fs).unwrap();
+        // Away from the ends what is left is the heartbeat's 2.7 %.
+        let worst = (n / 10..9 * n / 10)
+            .map(|k| (b[k] - 3.0 * w(0.37, k)).abs())
+            .fold(0.0, f64::max);
+        assert!((worst - 0.13882).abs() < 1e-4, "{worst}");
     }
 
     #[test]

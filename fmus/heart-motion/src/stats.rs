@@ -29,7 +29,7 @@ impl Row {
 }
 
 /// Targets (section 2.2; NOTES section 1).
-pub const TARGETS: [(&str, &str, f64); 9] = [
+pub const TARGETS: [(&str, &str, f64); 10] = [
     ("mean heart rate", "bpm", 120.0),
     ("peak displacement from the mean", "mm", 12.1),
     ("RMS displacement", "mm", 5.1),
@@ -39,6 +39,10 @@ pub const TARGETS: [(&str, &str, f64); 9] = [
     ("heartbeat spectral peak", "Hz", 2.0),
     ("heartbeat harmonic peak", "Hz", 4.0),
     ("RMS of the motion above 26 Hz", "mm", 0.273),
+    // 6.1: the whisker sensor's range was set to this data's 12 mm peak to
+    // peak [50]; per axis, the largest of the three, of the motion
+    // (breathing + heartbeat: no noise, no outliers).
+    ("largest per-axis peak to peak of the motion", "mm", 12.0),
 ];
 
 fn rms_about_mean(v: &[[f64; 3]]) -> (f64, f64) {
@@ -88,6 +92,18 @@ pub fn table(
         residual += x.iter().zip(&lp).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / x.len() as f64;
     }
     let (f, p) = psd.expect("three axes");
+    let peak_to_peak = (0..3)
+        .map(|i| {
+            let (lo, hi) = breathing
+                .iter()
+                .zip(heartbeat)
+                .map(|(b, h)| b[i] + h[i])
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+            hi - lo
+        })
+        .fold(0.0, f64::max);
     let measured = [
         hr,
         peak,
@@ -98,6 +114,7 @@ pub fn table(
         peak_in(&f, &p, 1.5, 2.5),
         peak_in(&f, &p, 3.5, 4.5),
         residual.sqrt(),
+        peak_to_peak,
     ];
     TARGETS
         .iter()

@@ -140,12 +140,33 @@ fn interpolation_hits_the_samples_and_lies_between() {
         Interpolation::Hold,
         Interpolation::Linear,
         Interpolation::Cubic,
+        Interpolation::Extrapolate,
     ] {
         assert_eq!(g.at(10.0 / fs, kind), s10, "{kind:?} at a sample instant");
     }
     let mid = g.at(10.5 / fs, Interpolation::Linear);
     assert!((mid.position[0] - 0.5 * (s10.position[0] + s11.position[0])).abs() < 1e-12);
     assert_eq!(g.at(10.5 / fs, Interpolation::Hold), s10);
+}
+
+/// Extrapolation is causal: between samples 10 and 11 it continues the line
+/// through samples 9 and 10, and generates nothing after sample 10; cubic
+/// reads two samples ahead.
+#[test]
+fn extrapolation_reads_no_sample_ahead() {
+    let c = Config::default();
+    let mut g = Generator::synthetic(&c).unwrap();
+    let fs = g.sample_rate();
+    let (s9, s10) = (g.sample(9), g.sample(10));
+    assert_eq!(g.generated(), 11);
+    let e = g.at(10.25 / fs, Interpolation::Extrapolate);
+    assert_eq!(g.generated(), 11, "extrapolation generated a sample ahead");
+    for i in 0..3 {
+        let want = s10.position[i] + 0.25 * (s10.position[i] - s9.position[i]);
+        assert!((e.position[i] - want).abs() < 1e-12);
+    }
+    g.at(10.25 / fs, Interpolation::Cubic);
+    assert_eq!(g.generated(), 13);
 }
 
 fn temp(name: &str) -> PathBuf {

@@ -24,7 +24,40 @@ pub struct Cheby2 {
     pub fs: f64,
 }
 
+/// The stop-band attenuation of both section 5.1 filters by default (dB).
+/// The thesis gives none. Of the Chebyshev type II designs with its orders
+/// and edges, a smaller attenuation has less delay in the pass band (the
+/// noise filter's group delay at 2 Hz: 9.1 ms at 10 dB, 19.0 ms at 20 dB,
+/// 36.9 ms at 30 dB; the breathing filter's at 0.37 Hz: 0.22 s at 10 dB,
+/// 0.36 s at 20 dB), and delay is what costs a predictor most. Measured on
+/// the prediction benchmark with seed 2 (not the reported seed 1), ecg
+/// mode, 20 s: 6 dB 0.853 mm, 10 dB 0.876 mm, 20 dB 1.156 mm. 6 dB is 3 %
+/// better but lets half of the heartbeat's 2 Hz fundamental into the
+/// breathing output (the controller's feedback path); 10 dB keeps it to a
+/// third.
+pub const THESIS_ATTENUATION_DB: f64 = 10.0;
+
 impl Cheby2 {
+    /// Section 5.1's noise filter: 2nd order, 26 Hz, at rate `fs`.
+    pub fn thesis_noise(fs: f64) -> Cheby2 {
+        Cheby2 {
+            order: 2,
+            attenuation_db: THESIS_ATTENUATION_DB,
+            edge_hz: 26.0,
+            fs,
+        }
+    }
+
+    /// Section 5.1's breathing filter: 10th order, 1 Hz, at rate `fs`.
+    pub fn thesis_breathing(fs: f64) -> Cheby2 {
+        Cheby2 {
+            order: 10,
+            attenuation_db: THESIS_ATTENUATION_DB,
+            edge_hz: 1.0,
+            fs,
+        }
+    }
+
     /// Checks the specification and designs the sections.
     pub fn design(&self) -> Result<Vec<Section>, String> {
         cheby2_lowpass(self.order, self.attenuation_db, self.edge_hz, self.fs)

@@ -21,5 +21,5 @@ pub mod design;
 pub mod sos;
 pub mod zpk;
 
-pub use design::{Cheby2, cheby2_lowpass};
+pub use design::{Cheby2, THESIS_ATTENUATION_DB, cheby2_lowpass};
 pub use sos::{Section, SosCascade};

@@ -303,8 +303,15 @@ impl Estimator {
             ax.last = split;
             ax.h.push(split.heartbeat);
             if adaptive {
-                ax.adaptive
-                    .push(position[i], &self.align, &self.s.adaptive, fs);
+                // The template learns the position itself: the measured one
+                // online (the filtered copy lags), the zero-phase filtered
+                // one offline (no lag, less noise).
+                let y = if zp.is_some() {
+                    split.filtered
+                } else {
+                    position[i]
+                };
+                ax.adaptive.push(y, &self.align, &self.s.adaptive, fs);
             }
         }
         // About one heart period of averaging.

@@ -12,6 +12,7 @@
 //!   u = (N_f + K N) y_des − K x̄ (A.19).
 
 use nalgebra::{DMatrix, DVector, RowDVector};
+use num_complex::Complex64 as C;
 
 use crate::placement::state_feedback;
 use crate::state_space::{Discrete, StateSpace};
@@ -70,8 +71,9 @@ pub struct PolePlacement {
 }
 
 impl PolePlacement {
-    /// Places the closed-loop poles of `m` at `poles`.
-    pub fn new(m: &Discrete, poles: &[f64]) -> Result<PolePlacement, String> {
+    /// Places the closed-loop poles of `m` at `poles` (complex ones in
+    /// conjugate pairs).
+    pub fn new(m: &Discrete, poles: &[C]) -> Result<PolePlacement, String> {
         let k = state_feedback(&m.phi, &m.gamma, poles)?;
         let n = m.phi.nrows();
         // [[Φ − I, Γ], [H, 0]] [N; N_f] = [0; 1]   (A.15)
@@ -110,11 +112,15 @@ mod tests {
     use crate::reduction::ReducedAxis;
     use armc_phantom::transfer_function::AXES;
 
+    fn real(p: &[f64]) -> Vec<C> {
+        p.iter().map(|&x| C::new(x, 0.0)).collect()
+    }
+
     #[test]
     fn the_steady_state_feedforward_solves_a_15() {
         for g in AXES {
             let m = ReducedAxis::new(&g).unwrap().model().discretise(0.0005);
-            let pp = PolePlacement::new(&m, &[0.95, 0.96, 0.97, 0.98]).unwrap();
+            let pp = PolePlacement::new(&m, &real(&[0.95, 0.96, 0.97, 0.98])).unwrap();
             // H N = 1 (A.11) and (Φ − I) N + Γ N_f = 0 (A.14).
             assert!(((&m.c * &pp.n)[(0, 0)] - 1.0).abs() < 1e-12);
             let r = (&m.phi - DMatrix::identity(4, 4)) * &pp.n + &m.gamma * pp.nf;
@@ -141,7 +147,7 @@ mod tests {
         for (i, g) in AXES.iter().enumerate() {
             let r = ReducedAxis::new(g).unwrap();
             let m = r.model().discretise(0.0005);
-            let pp = PolePlacement::new(&m, &[0.97, 0.975, 0.98, 0.985]).unwrap();
+            let pp = PolePlacement::new(&m, &real(&[0.97, 0.975, 0.98, 0.985])).unwrap();
             let y = settle(&m, |_, x| pp.control(1.0, x));
             assert!(
                 (y - 1.0).abs() < 1e-6,
@@ -162,6 +168,6 @@ mod tests {
         let r = ReducedAxis::new(&AXES[0]).unwrap();
         assert!(Pd::new(&r.model(), -1.0, 0.0).is_err());
         let m = r.model().discretise(0.0005);
-        assert!(PolePlacement::new(&m, &[0.5, 0.5, 1.0, 0.5]).is_err());
+        assert!(PolePlacement::new(&m, &real(&[0.5, 0.5, 1.0, 0.5])).is_err());
     }
 }

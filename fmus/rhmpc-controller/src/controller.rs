@@ -28,6 +28,7 @@ use nalgebra::DVector;
 use crate::baselines::{Pd, PolePlacement};
 use crate::compensation::{Compensation, CompensationSettings};
 use crate::observer::Observer;
+use crate::placement::PlacementSpec;
 use crate::reduction::ReducedAxis;
 use crate::rhmpc::{Rhmpc, Scratch, Terminal, Weights};
 use crate::state_space::Discrete;
@@ -76,8 +77,8 @@ pub struct Settings {
     pub terminal: Terminal,
     /// Observer poles.
     pub observer_poles: [f64; 4],
-    /// Pole-placement poles.
-    pub pp_poles: [f64; 4],
+    /// The pole-placement design.
+    pub pp: PlacementSpec,
     /// Per axis.
     pub axes: [AxisSettings; 3],
     /// Confidence below which the feedforward fades out.
@@ -163,7 +164,8 @@ impl Controller {
                 }
                 Law::Pd => LawState::Pd(Pd::new(&continuous, a.pd.0, a.pd.1).map_err(name)?),
                 Law::PolePlacement => {
-                    LawState::PolePlacement(PolePlacement::new(&model, &s.pp_poles).map_err(name)?)
+                    let poles = s.pp.poles(reduced.mode_omega(), 1.0 / s.fs).map_err(name)?;
+                    LawState::PolePlacement(PolePlacement::new(&model, &poles).map_err(name)?)
                 }
             };
             let observer = Observer::new(&model, &s.observer_poles)

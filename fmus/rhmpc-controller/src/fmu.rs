@@ -16,6 +16,7 @@ use armc_fmi2::{
 
 use crate::compensation::CompensationSettings;
 use crate::controller::{AxisSettings, Controller, Inputs, Law, Settings};
+use crate::placement::PlacementSpec;
 use crate::rhmpc::{Terminal, Weights};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
@@ -107,12 +108,12 @@ fn settings(v: &Values) -> Result<Settings, String> {
             v[vr::OBSERVERPOLE3],
             v[vr::OBSERVERPOLE4],
         ],
-        pp_poles: [
-            v[vr::PPPOLE1],
-            v[vr::PPPOLE2],
-            v[vr::PPPOLE3],
-            v[vr::PPPOLE4],
-        ],
+        pp: PlacementSpec {
+            frequency: v[vr::PPFREQUENCY],
+            damping: v[vr::PPDAMPING],
+            mode_damping: v[vr::PPMODEDAMPING],
+            mode_frequency: v[vr::PPMODEFREQUENCY],
+        },
         axes,
         confidence_threshold: v[vr::CONFIDENCETHRESHOLD],
         fade_time: v[vr::FADETIME],

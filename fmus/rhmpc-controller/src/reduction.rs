@@ -244,6 +244,14 @@ impl ReducedAxis {
     pub fn model(&self) -> StateSpace {
         self.split.rigid().parallel(&self.reduced.stable)
     }
+
+    /// The natural frequency (rad/s) of the resonance the reduction kept:
+    /// the magnitude of the reduced stable part's eigenvalues (their
+    /// geometric mean, should they be real).
+    pub fn mode_omega(&self) -> f64 {
+        let eig = self.reduced.stable.a.complex_eigenvalues();
+        eig.iter().map(|z| z.norm()).product::<f64>().sqrt()
+    }
 }
 
 #[cfg(test)]
