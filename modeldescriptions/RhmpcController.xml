@@ -2733,6 +2733,22 @@
     <ScalarVariable name="frictionVelocity" valueReference="665" causality="parameter" variability="fixed" initial="exact" description="Velocity band of the friction compensation's sign, tanh(v_ref / frictionVelocity)">
       <Real unit="mm/s" start="1" min="1e-06" max="1000"/>
     </ScalarVariable>
+    <!-- index 674 -->
+    <ScalarVariable name="heartPosition1" valueReference="666" causality="input" variability="continuous" description="Measured heart position along axis 1 (mm; ReferenceEstimator filteredX): what the safe mode tracks by feedback alone when safeFollowsHeart is on">
+      <Real unit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- index 675 -->
+    <ScalarVariable name="heartPosition2" valueReference="667" causality="input" variability="continuous" description="Measured heart position along axis 2 (mm; ReferenceEstimator filteredY): what the safe mode tracks by feedback alone when safeFollowsHeart is on">
+      <Real unit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- index 676 -->
+    <ScalarVariable name="heartPosition3" valueReference="668" causality="input" variability="continuous" description="Measured heart position along axis 3 (mm; ReferenceEstimator filteredZ): what the safe mode tracks by feedback alone when safeFollowsHeart is on">
+      <Real unit="mm" start="0"/>
+    </ScalarVariable>
+    <!-- index 677 -->
+    <ScalarVariable name="safeFollowsHeart" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="In the safe mode, track the measured heart position (heartPosition1..3) by feedback alone, the predicted feedforward faded out (3.2: the confidence turns off the feedforward component); off: hold the end effector where it is (safe with the heart inputs unconnected)">
+      <Boolean start="false"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

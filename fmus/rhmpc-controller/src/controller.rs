@@ -10,10 +10,11 @@
 //! torque, so a saturated actuator does not wind its estimate up (the
 //! control laws hold no integrator of their own).
 //!
-//! The reference tracked is r = w (y_est + b) + (1 − w) y: the predicted
+//! The reference tracked is r = w (y_est + b) + (1 − w) a: the predicted
 //! heartbeat plus the breathing component, blended by the feedforward weight
-//! w with the measured position y, which the controller then holds by
-//! feedback alone. w falls to 0 while the rhythm is flagged irregular or the
+//! w with the safe mode's anchor a, which the controller then tracks by
+//! feedback alone: the measured heart position (`safe_follows_heart`), or
+//! the end effector's own measured position, which it then holds. w falls to 0 while the rhythm is flagged irregular or the
 //! confidence is below its threshold, and rises back to 1 when it is
 //! regular again, each over `fade_time`.
 //!
@@ -85,6 +86,9 @@ pub struct Settings {
     pub confidence_threshold: f64,
     /// Time to fade fully out or in (s).
     pub fade_time: f64,
+    /// What the safe mode tracks by feedback: the measured heart position
+    /// (true) or the end effector's own (false: it holds still).
+    pub safe_follows_heart: bool,
     /// Add the rigid-body compensation of (5.1) for the rigid-body arm, with
     /// these friction levels and velocity band.
     pub compensation: Option<CompensationSettings>,
@@ -120,6 +124,8 @@ pub struct Inputs<'a> {
     pub y_est: [&'a [f64]; 3],
     /// Breathing per axis (mm).
     pub breathing: [f64; 3],
+    /// The measured heart position per axis (mm), for the safe mode.
+    pub heart: [f64; 3],
     /// The rhythm is flagged irregular.
     pub irregular: bool,
     /// The reference's confidence.
@@ -127,11 +133,17 @@ pub struct Inputs<'a> {
 }
 
 /// The reference of axis `i` at sample m after the input time:
-/// r = w (y_est[m] + b) + (1 − w) y (the last y_est beyond the inputs).
-fn reference(inp: &Inputs<'_>, i: usize, w: f64, m: usize) -> f64 {
+/// r = w (y_est[m] + b) + (1 − w) a (the last y_est beyond the inputs), a the
+/// safe mode's anchor: the measured heart position, or the end effector's.
+fn reference(inp: &Inputs<'_>, i: usize, w: f64, m: usize, follow_heart: bool) -> f64 {
     let yest = inp.y_est[i];
     let v = yest.get(m).or(yest.last()).copied().unwrap_or(0.0);
-    w * (v + inp.breathing[i]) + (1.0 - w) * inp.position[i]
+    let anchor = if follow_heart {
+        inp.heart[i]
+    } else {
+        inp.position[i]
+    };
+    w * (v + inp.breathing[i]) + (1.0 - w) * anchor
 }
 
 /// The controller of the three axes.
@@ -189,7 +201,9 @@ impl Controller {
         Ok(Controller {
             reference: vec![0.0; s.horizon + 1],
             axes,
-            weight: 1.0,
+            // Starts in the safe mode: the feedforward fades in once the
+            // rhythm is regular and the confidence high.
+            weight: 0.0,
             compensation: s.compensation.map(|c| Compensation::new(s.fs, c)),
             s,
         })
@@ -222,10 +236,12 @@ impl Controller {
             (self.weight - rate).max(0.0)
         };
         let w = self.weight;
+        let follow = self.s.safe_follows_heart;
         let comp = match &mut self.compensation {
             Some(c) => {
                 // The intended velocity over the next step, from the reference.
-                let v = [0, 1, 2].map(|i| (reference(inp, i, w, 2) - reference(inp, i, w, 1)) / h);
+                let r = |i, m| reference(inp, i, w, m, follow);
+                let v = [0, 1, 2].map(|i| (r(i, 2) - r(i, 1)) / h);
                 c.torque(inp.position, v)?
             }
             None => [0.0; 3],
@@ -236,7 +252,7 @@ impl Controller {
             // less what compensated the rigid-body terms
             ax.observer.step(&ax.model, y, ax.torque - ax.compensation);
             let x = &ax.observer.state;
-            let ref_at = |m: usize| reference(inp, i, w, m);
+            let ref_at = |m: usize| reference(inp, i, w, m, follow);
             ax.parts = match &mut ax.law {
                 LawState::Rhmpc(c, scratch) => {
                     // The reference over k + 1 … k + 1 + T: the inputs are

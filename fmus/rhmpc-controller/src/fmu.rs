@@ -26,6 +26,7 @@ const Y_EST: usize = 201;
 const POSITION: [RealRef; 3] = [vr::POSITION1, vr::POSITION2, vr::POSITION3];
 const YEST0: [RealRef; 3] = [vr::YEST1_0, vr::YEST2_0, vr::YEST3_0];
 const BREATHING: [RealRef; 3] = [vr::BREATHING1, vr::BREATHING2, vr::BREATHING3];
+const HEART: [RealRef; 3] = [vr::HEARTPOSITION1, vr::HEARTPOSITION2, vr::HEARTPOSITION3];
 const TORQUE: [RealRef; 3] = [vr::TORQUE1, vr::TORQUE2, vr::TORQUE3];
 const FEEDBACK: [RealRef; 3] = [
     vr::TORQUEFEEDBACK1,
@@ -117,6 +118,7 @@ fn settings(v: &Values) -> Result<Settings, String> {
         axes,
         confidence_threshold: v[vr::CONFIDENCETHRESHOLD],
         fade_time: v[vr::FADETIME],
+        safe_follows_heart: v[vr::SAFEFOLLOWSHEART],
         compensation: v[vr::RIGIDBODYCOMPENSATION].then(|| CompensationSettings {
             friction: FRICTION.map(|r| v[r]),
             friction_velocity: v[vr::FRICTIONVELOCITY],
@@ -189,6 +191,7 @@ impl Model for RhmpcControllerFmu {
             position,
             y_est: [a, b, c3],
             breathing: BREATHING.map(|r| v[r]),
+            heart: HEART.map(|r| v[r]),
             irregular: v[vr::IRREGULAR],
             confidence: v[vr::CONFIDENCE],
         };

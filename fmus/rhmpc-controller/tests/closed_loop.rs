@@ -91,3 +91,78 @@ fn exact_reference_is_tracked_to_under_one_percent_of_its_rms() {
         );
     }
 }
+
+/// The three-axis controller in the safe mode: the rhythm flagged irregular
+/// from the start and the predictions wrong (10 mm ahead of the heart). With
+/// `safe_follows_heart` the end effector tracks the measured heart by feedback
+/// alone (the prediction ignored: 3.2, "turn off the feedforward"); without
+/// it, the end effector holds where it started. The torque stays within its
+/// limit either way.
+#[test]
+fn the_safe_mode_follows_the_heart_or_holds_still() {
+    use rhmpc_controller::controller::{AxisSettings, Controller, Inputs, Law, Settings};
+    use rhmpc_controller::placement::PlacementSpec;
+    let run = |follow: bool| {
+        let s = Settings {
+            law: Law::Rhmpc,
+            fs: 1.0 / H,
+            horizon: T,
+            terminal: Terminal::Consistent,
+            observer_poles: [0.8, 0.85, 0.9, 0.9],
+            pp: PlacementSpec {
+                frequency: 24.0,
+                damping: 0.3,
+                mode_damping: 0.05,
+                mode_frequency: 1.0,
+            },
+            axes: [0, 1, 2].map(|i| AxisSettings {
+                weights: Weights::table_5_1(i),
+                pd: (0.0, 0.0),
+                torque_limit: 1700.0,
+            }),
+            confidence_threshold: 0.5,
+            fade_time: 0.05,
+            compensation: None,
+            safe_follows_heart: follow,
+        };
+        let mut c = Controller::new(s).unwrap();
+        let plants: Vec<DiscreteAxis> = AXES.iter().map(|g| DiscreteAxis::new(g, H)).collect();
+        let mut x: Vec<SVector<f64, N>> = plants.iter().map(|p| p.rest_state(0.0)).collect();
+        c.start([0.0; 3]);
+        let wrong = vec![10.0; T + 1];
+        let (mut e2, mut y_max, mut u_max, mut n) = (0.0, 0.0f64, 0.0f64, 0.0);
+        for k in 0..8000 {
+            let t = k as f64 * H;
+            let heart = reference(t);
+            let position = [0, 1, 2].map(|i| plants[i].position(&x[i]));
+            let inputs = Inputs {
+                position,
+                y_est: [&wrong, &wrong, &wrong],
+                breathing: [0.0; 3],
+                heart: [heart; 3],
+                irregular: true,
+                confidence: 0.0,
+            };
+            c.step(&inputs).unwrap();
+            for i in 0..3 {
+                let u = c.torque(i);
+                u_max = u_max.max(u.abs());
+                plants[i].step(&mut x[i], u);
+                if t >= 1.0 {
+                    e2 += (position[i] - heart).powi(2);
+                    y_max = y_max.max(position[i].abs());
+                    n += 1.0;
+                }
+            }
+        }
+        ((e2 / n).sqrt(), y_max, u_max)
+    };
+    let rms_heart = (8.0f64 + 0.5 + 0.045) / 2.0; // (3² + 1² + 0.3²) / 2
+    let (e, _, u) = run(true);
+    // Feedback alone lags a 2 Hz motion: well under its RMS, far from 0.
+    assert!(e < 0.3 * rms_heart.sqrt(), "following: {e} mm");
+    assert!(u < 1700.0, "{u} N·mm");
+    let (_, y, u) = run(false);
+    assert!(y < 1e-6, "holding: moved {y} mm");
+    assert!(u < 1e-6, "{u} N·mm");
+}
