@@ -3,7 +3,7 @@
   fmiVersion="2.0"
   modelName="HeartMotion"
   guid="{4cf04478-2aa2-4159-9554-851ed3b4204d}"
-  description="3-D motion of a point of interest on the beating heart (breathing + quasi-periodic heartbeat) with a synchronised ECG, after Bebek (2008) section 2.2: synthetic (ECGSYN ECG, RR process with respiratory sinus arrhythmia, beat-driven motion) or replayed (CSV motion, or a WFDB record whose annotated beats drive the motion)."
+  description="3-D motion of a point of interest on the beating heart (breathing + quasi-periodic heartbeat) with a synchronised ECG, after Bebek (2008) section 2.2: synthetic (ECGSYN ECG, RR process with respiratory sinus arrhythmia, beat-driven motion) or replayed (CSV motion, or a WFDB record whose annotated beats drive the motion). The data start at the experiment's start time; states are saved and restored directly (no regeneration), and one doStep generates at most 1e6 data samples."
   author="armc-fmi"
   version="0.1.0"
   generationTool="armc-fmi packager"
@@ -1943,7 +1943,7 @@
     <ScalarVariable name="ectopicTimes" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Times (s, comma-separated) of premature ventricular beats">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="beatIndex" valueReference="3" causality="output" variability="discrete" initial="calculated" description="Ground truth: beats since t = 0 (-1 before the first)">
+    <ScalarVariable name="beatIndex" valueReference="3" causality="output" variability="discrete" initial="calculated" description="Ground truth: beats since the start time (-1 before the first)">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="ectopic" valueReference="0" causality="output" variability="discrete" initial="calculated" description="Ground truth: the current beat is a premature ventricular beat">

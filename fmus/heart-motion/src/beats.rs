@@ -9,6 +9,8 @@
 
 use std::f64::consts::PI;
 
+use armc_fmi2::{StateError, StateReader, StateWriter};
+
 use crate::rng::Rng;
 
 /// One heartbeat: its R-peak time and whether it is ectopic (a premature
@@ -258,11 +260,64 @@ impl Beats {
         self.beats.len()
     }
 
-    /// Generates up to `n` beats (to restore a saved state).
-    pub fn generate_to(&mut self, n: usize) {
-        while self.beats.len() < n {
-            self.extend();
+    /// Writes what generating beats changes: the beats, the cursor into the
+    /// ectopic times and the random state (the RR process is a function of
+    /// the configuration).
+    pub fn save(&self, w: &mut StateWriter) {
+        w.put_len(self.beats.len());
+        for b in &self.beats {
+            w.put_f64(b.r_time);
+            w.put_bool(b.ectopic);
         }
+        w.put_u64(self.next_ectopic_time as u64);
+        if let BeatSource::Synthetic { rng, .. } = &self.source {
+            rng.state().iter().for_each(|s| w.put_u64(*s));
+        }
+    }
+
+    /// Reads what [`Beats::save`] wrote into beats of the same configuration:
+    /// at least one beat, R times finite and increasing, the cursor within
+    /// the ectopic times.
+    pub fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        let n = r.u32("beat count")? as usize;
+        // 9 bytes a beat: never allocate more than the state holds.
+        if n == 0 || n > r.remaining() / 9 {
+            return Err(StateError(format!(
+                "serialized FMU state: {n} beats do not fit in its {} remaining bytes",
+                r.remaining()
+            )));
+        }
+        let mut beats = Vec::with_capacity(n);
+        for _ in 0..n {
+            let r_time = r.f64("R time")?;
+            let ectopic = r.bool("ectopic flag")?;
+            if !r_time.is_finite() || beats.last().is_some_and(|b: &Beat| b.r_time >= r_time) {
+                return Err(StateError(format!(
+                    "serialized FMU state: R time {r_time} s is not finite or not after the one before"
+                )));
+            }
+            beats.push(Beat { r_time, ectopic });
+        }
+        let next = r.u64("ectopic-time cursor")? as usize;
+        if let BeatSource::Synthetic {
+            rng, ectopic_times, ..
+        } = &mut self.source
+        {
+            if next > ectopic_times.len() {
+                return Err(StateError(format!(
+                    "serialized FMU state: ectopic-time cursor {next} past the {} ectopic times",
+                    ectopic_times.len()
+                )));
+            }
+            let mut st = [0u64; 4];
+            for v in st.iter_mut() {
+                *v = r.u64("beat random state")?;
+            }
+            *rng = Rng::from_state(st);
+        }
+        self.beats = beats;
+        self.next_ectopic_time = next;
+        Ok(())
     }
 }
 

@@ -18,6 +18,11 @@ include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 /// Preview samples at most.
 pub const MAX_PREVIEW: usize = 200;
 
+/// Data samples one `fmi2DoStep` may generate (about an hour at 257 Hz, a
+/// few seconds of computing); a longer step is refused with its size, so no
+/// call's time depends on what a master asks for.
+pub const MAX_STEP_SAMPLES: f64 = 1e6;
+
 /// The HeartMotion model.
 #[derive(Clone, Debug)]
 pub struct HeartMotion {
@@ -30,11 +35,14 @@ pub struct HeartMotion {
     preview_step: f64,
     /// Data seconds per simulated second.
     rate: f64,
+    /// The simulated time at which the data start (the experiment's start
+    /// time, so that any start time costs what 0 does).
+    origin: f64,
 }
 
 /// A ground-truth data time `td` (s) in simulated time (negative: none).
-fn sim_time(td: f64, rate: f64) -> f64 {
-    if td < 0.0 { td } else { td / rate }
+fn sim_time(td: f64, rate: f64, origin: f64) -> f64 {
+    if td < 0.0 { td } else { origin + td / rate }
 }
 
 const POSITION: [RealRef; 3] = [vr::POSITIONX, vr::POSITIONY, vr::POSITIONZ];
@@ -101,7 +109,7 @@ impl HeartMotion {
 }
 
 impl Model for HeartMotion {
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION
@@ -116,6 +124,7 @@ impl Model for HeartMotion {
             preview_length: 0,
             preview_step: 0.0005,
             rate: 1.0,
+            origin: 0.0,
         })
     }
 
@@ -123,17 +132,13 @@ impl Model for HeartMotion {
         if phase != Phase::Initialization {
             return Ok(());
         }
-        if time < 0.0 {
-            return Err(format!(
-                "the start time {time} s is negative; the motion starts at t = 0"
-            ));
-        }
         self.interpolation =
             Interpolation::from_code(v[vr::INTERPOLATION]).ok_or(Interpolation::CODES)?;
         self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
         self.preview_step = v[vr::PREVIEWSTEP];
         self.rate = playback_rate(v)?;
         self.time = time;
+        self.origin = time;
         *self.generator.borrow_mut() = Some(self.build(v)?);
         Ok(())
     }
@@ -141,25 +146,26 @@ impl Model for HeartMotion {
     fn calculate_values(&self, v: &mut Values) {
         let mut g = self.generator.borrow_mut();
         let Some(g) = g.as_mut() else { return };
-        let (t, rate) = (self.time, self.rate);
-        let s = g.at(t * rate, self.interpolation);
+        let (t, rate, origin) = (self.time, self.rate, self.origin);
+        let data = |t: f64| (t - origin) * rate;
+        let s = g.at(data(t), self.interpolation);
         for i in 0..3 {
             v[POSITION[i]] = s.position[i];
             v[BREATHING[i]] = s.breathing[i];
             v[HEARTBEAT[i]] = s.heartbeat[i];
         }
         v[vr::ECG] = s.ecg;
-        let truth = g.truth(t * rate);
-        v[vr::LASTRTIME] = sim_time(truth.last_r, rate);
-        v[vr::LASTPTIME] = sim_time(truth.last_p, rate);
-        v[vr::LASTTTIME] = sim_time(truth.last_t, rate);
+        let truth = g.truth(data(t));
+        v[vr::LASTRTIME] = sim_time(truth.last_r, rate, origin);
+        v[vr::LASTPTIME] = sim_time(truth.last_p, rate, origin);
+        v[vr::LASTTTIME] = sim_time(truth.last_t, rate, origin);
         v[vr::CARDIACPHASE] = truth.phase;
         v[vr::BEATINDEX] = truth.beat_index.clamp(-1, i32::MAX as i64) as i32;
         v[vr::ECTOPIC] = truth.ectopic;
         for j in 0..MAX_PREVIEW {
             let p = if j < self.preview_length {
                 let tj = t + (j + 1) as f64 * self.preview_step;
-                let f = g.at(tj * rate, self.interpolation);
+                let f = g.at(data(tj), self.interpolation);
                 [0, 1, 2].map(|i| f.breathing[i] + f.heartbeat[i])
             } else {
                 [0.0; 3]
@@ -171,43 +177,58 @@ impl Model for HeartMotion {
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), StepError> {
-        self.time = t + h;
+        let end = t + h;
         if let Some(g) = self.generator.borrow_mut().as_mut() {
-            // Cubic delivery at t needs the sample before the one at or before t.
-            let j = (self.time * self.rate * g.sample_rate()).floor() as usize;
-            g.forget_before(j.saturating_sub(2));
+            let data_end = (end - self.origin) * self.rate;
+            let preview = self.preview_length as f64 * self.preview_step * self.rate;
+            let needed = ((data_end + preview) * g.sample_rate()).ceil() - g.generated() as f64;
+            if needed > MAX_STEP_SAMPLES {
+                return Err(StepError::Rejected(format!(
+                    "communicationStepSize {h} s would generate {needed:.3e} data samples; \
+                     more than {MAX_STEP_SAMPLES:.0e} per call are refused (split the step)"
+                )));
+            }
+            // Cubic delivery at t needs the sample before the one at or
+            // before t; older ones are dropped as they are made, so a long
+            // step streams in constant memory.
+            let j = (data_end * g.sample_rate()).floor();
+            g.forget_before((j.max(0.0) as usize).saturating_sub(2));
         }
+        self.time = end;
         self.calculate_values(v);
         Ok(())
     }
 
     fn save(&self, w: &mut StateWriter) {
         w.put_f64(self.time);
+        w.put_f64(self.origin);
         let g = self.generator.borrow();
         w.put_bool(g.is_some());
         if let Some(g) = g.as_ref() {
-            let (generated, base, beats) = g.progress();
-            for n in [generated, base, beats] {
-                w.put_u64(n as u64);
-            }
+            g.save(w);
         }
     }
 
     fn load(&mut self, v: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
-        self.time = r.f64("time")?;
         self.interpolation = Interpolation::from_code(v[vr::INTERPOLATION])
             .ok_or_else(|| StateError(Interpolation::CODES.into()))?;
         self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
         self.preview_step = v[vr::PREVIEWSTEP];
         self.rate = playback_rate(v).map_err(StateError)?;
+        let (time, origin) = (r.f64("time")?, r.f64("start time")?);
+        if !(time.is_finite() && origin.is_finite() && time >= origin) {
+            return Err(StateError(format!(
+                "serialized FMU state: time {time} s before its start {origin} s"
+            )));
+        }
+        self.time = time;
+        self.origin = origin;
         let generator = if r.bool("generator present")? {
-            let generated = r.u64("samples generated")? as usize;
-            let base = r.u64("window start")? as usize;
-            let beats = r.u64("beats generated")? as usize;
-            // The generator is a deterministic function of the parameters and
-            // these counts: rebuilding it reproduces the saved one bit for bit.
+            // Rebuilt from the parameters (O(record) for a replay, nothing
+            // generated), then the saved samples and states put back.
             let mut g = self.build(v).map_err(StateError)?;
-            g.restore_progress((generated, base, beats));
+            let preview = self.preview_length as f64 * self.preview_step;
+            g.load(r, (time - origin + preview) * self.rate)?;
             Some(g)
         } else {
             None

@@ -15,6 +15,7 @@ use crate::ecgsyn::{Waves, dz_dt};
 use crate::interpolate::{Interpolation, interpolate};
 use crate::motion::MotionModel;
 use crate::rng::Rng;
+use armc_fmi2::{StateError, StateReader, StateWriter};
 
 /// The generator's parameters (the FMU's, with the same names and defaults).
 #[derive(Clone, Debug, PartialEq)]
@@ -158,6 +159,8 @@ pub struct Generator {
     noise: Rng,
     window: VecDeque<Sample>,
     base: usize,
+    /// Samples before this one are dropped as soon as they are made.
+    keep_from: usize,
     /// Time of the ECG model's state (s).
     ecg_time: f64,
 }
@@ -286,6 +289,7 @@ impl Generator {
             noise: Rng::new(c.seed ^ 0x0015_e000),
             window: VecDeque::new(),
             base: 0,
+            keep_from: 0,
             ecg_time: -WARM_UP,
         };
         if let Some(b) = g.beats.as_mut() {
@@ -460,6 +464,11 @@ impl Generator {
             let next = self.base + self.window.len();
             let s = self.make(next);
             self.window.push_back(s);
+            // Streaming: what was forgotten is dropped as soon as it is made.
+            while self.base < self.keep_from && self.window.len() > 1 {
+                self.window.pop_front();
+                self.base += 1;
+            }
         }
         let i = j.saturating_sub(self.base).min(self.window.len() - 1);
         self.window[i]
@@ -470,8 +479,10 @@ impl Generator {
         self.base + self.window.len()
     }
 
-    /// Drops samples before `j` (they will not be asked for again).
+    /// Drops samples before `j` (they will not be asked for again), now and
+    /// as later ones are made.
     pub fn forget_before(&mut self, j: usize) {
+        self.keep_from = self.keep_from.max(j);
         while self.base < j && self.window.len() > 1 {
             self.window.pop_front();
             self.base += 1;
@@ -572,27 +583,115 @@ impl Generator {
         }
     }
 
-    /// What determines the future: samples generated, beats generated (for
-    /// save/restore by regeneration).
-    pub fn progress(&self) -> (usize, usize, usize) {
-        (
-            self.generated(),
-            self.base,
-            self.beats.as_ref().map_or(0, Beats::generated),
-        )
+    /// Writes the state: the samples kept and where they start, the random
+    /// and ECG model states, the beats. O(size of the state): nothing is
+    /// regenerated on restore.
+    pub fn save(&self, w: &mut StateWriter) {
+        w.put_u64(self.base as u64);
+        w.put_u64(self.keep_from as u64);
+        w.put_len(self.window.len());
+        for s in &self.window {
+            for v in s.position.iter().chain(&s.breathing).chain(&s.heartbeat) {
+                w.put_f64(*v);
+            }
+            w.put_f64(s.ecg);
+        }
+        self.noise.state().iter().for_each(|s| w.put_u64(*s));
+        w.put_f64(self.ecg_time);
+        w.put_f64(match &self.ecg {
+            Ecg::Model { z, .. } => *z,
+            _ => 0.0,
+        });
+        w.put_u64(self.first_beat as u64);
+        w.put_bool(self.beats.is_some());
+        if let Some(b) = &self.beats {
+            b.save(w);
+        }
     }
 
-    /// Regenerates a fresh generator to the progress `p` of another: since
-    /// everything is a deterministic function of the configuration and the
-    /// counts, the result equals the other bit for bit.
-    pub fn restore_progress(&mut self, p: (usize, usize, usize)) {
-        let (generated, base, beats) = p;
+    /// Reads what [`Generator::save`] wrote into a generator of the same
+    /// configuration whose latest sample needed is `last` (the FMU's time
+    /// and preview): the samples kept must end by then, fit the state, and
+    /// the ECG model's time must be that of the samples.
+    pub fn load(&mut self, r: &mut StateReader<'_>, last: f64) -> Result<(), StateError> {
+        let bad = |m: String| StateError(format!("serialized FMU state: {m}"));
+        let base = r.u64("window start")?;
+        let keep_from = r.u64("samples dropped before")?;
+        let n = r.u32("samples kept")? as usize;
+        // 80 bytes a sample: never allocate more than the state holds.
+        if n > r.remaining() / 80 {
+            return Err(bad(format!(
+                "{n} samples kept do not fit in its {} remaining bytes",
+                r.remaining()
+            )));
+        }
+        let generated = base.saturating_add(n as u64);
+        // Samples are made up to the one after `last` (cubic delivery).
+        let allowed = (last.max(0.0) * self.fs).floor() + 3.0;
+        if generated as f64 > allowed {
+            return Err(bad(format!(
+                "{generated} samples generated, more than the {allowed} up to t = {last} s"
+            )));
+        }
+        let mut window = VecDeque::with_capacity(n);
+        for _ in 0..n {
+            let mut v = [0.0; 10];
+            for x in v.iter_mut() {
+                *x = r.f64("sample")?;
+            }
+            window.push_back(Sample {
+                position: [v[0], v[1], v[2]],
+                breathing: [v[3], v[4], v[5]],
+                heartbeat: [v[6], v[7], v[8]],
+                ecg: v[9],
+            });
+        }
+        let mut st = [0u64; 4];
+        for v in st.iter_mut() {
+            *v = r.u64("noise random state")?;
+        }
+        let ecg_time = r.f64("ECG model time")?;
+        // The model stands at the last sample made (at 0 after its warm-up).
+        let want = generated.saturating_sub(1) as f64 / self.fs;
+        if matches!(self.ecg, Ecg::Model { .. }) && (ecg_time - want).abs() > 1e-6 * want.max(1.0) {
+            return Err(bad(format!(
+                "ECG model at {ecg_time} s, but the samples end at {want} s"
+            )));
+        }
+        let z = r.f64("ECG model z")?;
+        let first_beat = r.u64("first beat")? as usize;
+        let has_beats = r.bool("beats present")?;
+        if has_beats != self.beats.is_some() {
+            return Err(bad(
+                "beats present in one of state and configuration only".into()
+            ));
+        }
         if let Some(b) = self.beats.as_mut() {
-            b.generate_to(beats);
+            b.load(r)?;
+            if first_beat >= b.generated() {
+                return Err(bad(format!(
+                    "first beat {first_beat} of {} generated",
+                    b.generated()
+                )));
+            }
         }
-        if generated > 0 {
-            self.sample(generated - 1);
+        if !z.is_finite() {
+            return Err(bad(format!("ECG model z = {z}")));
         }
-        self.forget_before(base);
+        if let Ecg::Model { z: zz, .. } = &mut self.ecg {
+            *zz = z;
+        }
+        if keep_from > generated.max(1) + 2 {
+            return Err(bad(format!(
+                "samples before {keep_from} dropped, {generated} generated"
+            )));
+        }
+        self.base = base as usize;
+        self.keep_from = keep_from as usize;
+        self.window = window;
+        self.noise = Rng::from_state(st);
+        self.ecg_time = ecg_time;
+        self.first_beat = first_beat;
+        Ok(())
     }
 }

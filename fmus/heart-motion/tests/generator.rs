@@ -318,3 +318,31 @@ fn a_missing_replay_file_fails_initialisation_with_the_reason() {
         e.message
     );
 }
+
+/// The generator's state round trip: what `save` wrote, loaded into a fresh
+/// generator of the same configuration, is the same generator (nothing is
+/// regenerated); the same bytes claimed for an earlier time are refused.
+#[test]
+fn saved_state_restores_the_generator_and_is_checked_against_time() {
+    use armc_fmi2::{StateReader, StateWriter};
+    let c = Config::default();
+    let mut g = Generator::synthetic(&c).unwrap();
+    let fs = g.sample_rate();
+    for j in 0..5000 {
+        g.sample(j);
+        g.forget_before(j.saturating_sub(2));
+    }
+    let mut w = StateWriter::new();
+    g.save(&mut w);
+    let bytes = w.into_bytes();
+    let mut fresh = Generator::synthetic(&c).unwrap();
+    fresh
+        .load(&mut StateReader::new(&bytes), 4999.0 / fs)
+        .unwrap();
+    assert_eq!(fresh, g);
+    let mut early = Generator::synthetic(&c).unwrap();
+    let e = early
+        .load(&mut StateReader::new(&bytes), 100.0 / fs)
+        .unwrap_err();
+    assert!(e.0.contains("more than"), "{}", e.0);
+}
