@@ -322,6 +322,13 @@ fn cases(o: &Options) -> Vec<Case> {
     for c in v.iter_mut().filter(|c| !c.arrhythmia) {
         c.sets.push("ctrl.confidenceThreshold=0".into());
     }
+    // Only the exact reference reads HeartMotion's preview of the future;
+    // elsewhere computing it (600 values a step) is a third of the loop's time.
+    for c in v.iter_mut() {
+        if !c.sets.iter().any(|x| x == "est.mode=3") {
+            c.sets.push("heart.previewLength=0".into());
+        }
+    }
     if !o.only.is_empty() {
         // A pattern that names a case exactly selects that case alone.
         let picks = |c: &Case, p: &String| {

@@ -425,3 +425,54 @@ fn run_info_and_plot_from_the_command_line() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("/nonexistent/system.ssd"));
 }
+
+/// feedback.ssd rewritten into `dir` with `edit` applied, its FMU sources
+/// made absolute.
+fn edited_system(dir: &Path, edit: impl Fn(String) -> String) -> PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    let text = std::fs::read_to_string(system("feedback.ssd")).unwrap();
+    let fmus = root().join("dist/test-fmus");
+    let text = text.replace("../../dist/test-fmus", &fmus.display().to_string());
+    let p = dir.join("system.ssd");
+    std::fs::write(&p, edit(text)).unwrap();
+    p
+}
+
+/// The error of loading the system at `p`, or else of running it.
+fn load_or_run_error(p: &Path, dir: &Path) -> String {
+    match load(p) {
+        Err(e) => e.to_string(),
+        Ok(spec) => run(&spec, &RunOptions::new(dir.join("out")))
+            .error
+            .expect("the system cannot run")
+            .to_string(),
+    }
+}
+
+/// A truncated FMU file: the error names the component and the file; no
+/// panic, nothing half-written.
+#[test]
+fn a_truncated_fmu_is_an_error_naming_it() {
+    let dir = out_dir("truncated");
+    std::fs::create_dir_all(&dir).unwrap();
+    let fmu = std::fs::read(root().join("dist/test-fmus/TestGain.fmu")).unwrap();
+    let cut = dir.join("TestGain.fmu");
+    std::fs::write(&cut, &fmu[..fmu.len() / 2]).unwrap();
+    let p = edited_system(&dir, |s| {
+        let gain = root().join("dist/test-fmus/TestGain.fmu");
+        s.replace(&gain.display().to_string(), &cut.display().to_string())
+    });
+    let e = load_or_run_error(&p, &dir);
+    assert!(e.contains("TestGain.fmu"), "{e}");
+}
+
+/// A connection to a connector the FMU does not have: the error names it.
+#[test]
+fn a_missing_connector_is_an_error_naming_it() {
+    let dir = out_dir("missing-connector");
+    let p = edited_system(&dir, |s| {
+        s.replacen("endConnector=\"u\"", "endConnector=\"noSuchInput\"", 1)
+    });
+    let e = load_or_run_error(&p, &dir);
+    assert!(e.contains("noSuchInput"), "{e}");
+}

@@ -77,3 +77,12 @@ pub fn logged(instance: &str, parts: &[&str]) -> bool {
         .iter()
         .any(|l| parts.iter().all(|p| l.message.contains(p)))
 }
+
+/// Keeps only the lines whose target `keep` accepts (a long run's memory).
+pub fn retain(keep: impl Fn(&str) -> bool) {
+    capture()
+        .lines
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+        .retain(|l| keep(&l.target));
+}

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::ffi::{CStr, c_char};
 
-use crate::description::{ModelDescription, Variable};
+use crate::description::{Causality, ModelDescription, Variable};
 use crate::ffi::{FMI2_FALSE, FMI2_TRUE, Fmi2Boolean, Fmi2Integer, Status};
 use crate::logging::Logger;
 use crate::model::{Environment, Model, Phase, StepError};
@@ -701,6 +701,21 @@ impl<M: Model> Instance<M> {
                 Ok(crate::logging::to_c_string(s))
             })
             .collect::<Result<Vec<_>, StateError>>()?;
+        // What a master could only have set through the setters' checks is
+        // checked again: a state is no way around a parameter's range.
+        let settable = |c: Causality| matches!(c, Causality::Parameter | Causality::Input);
+        for (var, v) in description.reals.iter().zip(&reals) {
+            if settable(var.causality) {
+                RealKind::check(var, v)
+                    .map_err(|e| StateError(format!("serialized FMU state: {}: {e}", var.name)))?;
+            }
+        }
+        for (var, v) in description.integers.iter().zip(&integers) {
+            if settable(var.causality) {
+                IntegerKind::check(var, v)
+                    .map_err(|e| StateError(format!("serialized FMU state: {}: {e}", var.name)))?;
+            }
+        }
         let values = Values {
             reals,
             integers,

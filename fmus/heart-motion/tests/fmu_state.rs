@@ -39,15 +39,21 @@ fn steps(i: &mut Instance<HeartMotion>, t: &mut f64, t0: f64, n: usize) -> Vec<u
     out
 }
 
-#[test]
-fn a_restored_state_continues_bit_for_bit() {
+/// An instance run for `n` steps from 0, its time, and its state serialized.
+fn serialized_after(n: usize) -> (Instance<HeartMotion>, f64, Vec<u8>) {
     let mut a = started_at(0.0);
     let mut t = 0.0;
-    steps(&mut a, &mut t, 0.0, 20_000);
+    steps(&mut a, &mut t, 0.0, n);
     let s = a.get_fmu_state(None).unwrap();
     let bytes = a
         .serialize_fmu_state(Function::SerializeFmuState, s)
         .unwrap();
+    (a, t, bytes)
+}
+
+#[test]
+fn a_restored_state_continues_bit_for_bit() {
+    let (mut a, mut t, bytes) = serialized_after(20_000);
     // The state holds a few samples and the beats so far, not the history.
     assert!(bytes.len() < 20_000, "{} bytes", bytes.len());
     let mut b = started_at(0.0);
@@ -62,13 +68,7 @@ fn a_restored_state_continues_bit_for_bit() {
 
 #[test]
 fn truncated_states_are_refused() {
-    let mut a = started_at(0.0);
-    let mut t = 0.0;
-    steps(&mut a, &mut t, 0.0, 2000);
-    let s = a.get_fmu_state(None).unwrap();
-    let bytes = a
-        .serialize_fmu_state(Function::SerializeFmuState, s)
-        .unwrap();
+    let (mut a, _, bytes) = serialized_after(2000);
     for n in [0, 10, bytes.len() / 2, bytes.len() - 1] {
         assert!(a.deserialize_fmu_state(&bytes[..n], None).is_err(), "{n}");
     }
