@@ -87,3 +87,28 @@ def test_each_case_is_a_system_that_stands_alone():
     e2 = sum((d[f"plantposition{i}"] - d[f"heartheartbeat{a}"] - d[f"heartbreathing{a}"])[k] ** 2
              for i, a in zip("123", "XYZ"))
     assert abs(np.sqrt(np.mean(e2)) - table) < 6e-4, (np.sqrt(np.mean(e2)), table)
+
+
+def test_committed_case_systems_are_what_the_runner_writes():
+    """experiments/systems holds one SSP system per case (those that name no
+    file of this machine), for OMSimulator and other tools: they must be what
+    `closed-loop --write-systems` writes today, byte for byte (one source:
+    systems/armc_loop*.ssd and the cases' parameters). Written at the same
+    depth, so the relative FMU paths agree."""
+    import shutil
+
+    committed = ROOT / "experiments" / "systems"
+    fresh = ROOT / "experiments" / ".systems-check"
+    shutil.rmtree(fresh, ignore_errors=True)
+    try:
+        res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop",
+                              "--write-systems", str(fresh)], capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr
+        names = sorted(p.name for p in fresh.iterdir())
+        assert names == sorted(p.name for p in committed.iterdir()), \
+            "run: target/release/armc-experiments closed-loop --write-systems experiments/systems"
+        for n in names:
+            assert (fresh / n).read_bytes() == (committed / n).read_bytes(), \
+                f"{n} is stale: run target/release/armc-experiments closed-loop --write-systems experiments/systems"
+    finally:
+        shutil.rmtree(fresh, ignore_errors=True)
