@@ -687,7 +687,7 @@ fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> Str
          Synthetic HeartMotion (seed 1) unless said; scored after a {} s warm-up (the loop starts in the \
          safe mode; outside the arrhythmia runs its switch is off, as in the thesis's simulations); \"10 s\" is the first 10 s after it, \"56 s\" all 56 s. 3-D RMS and maximum of end \
          effector minus heart (noise-free breathing + heartbeat), RMS control effort sqrt(mean Σ u²). \
-         Thesis: its simulation figures.\n",
+         Thesis: its simulation figures. The adaptive template's parameters were set on seed 1: its rows here are in-sample.\n",
         o.warmup
     );
     let mut titles: Vec<(&str, &str)> = data_sets(Path::new(""))
