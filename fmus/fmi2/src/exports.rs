@@ -8,25 +8,20 @@
 //!   instead of a data race;
 //! - checks every pointer and length before reading or writing through it.
 
-use std::collections::BTreeSet;
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
-use std::sync::{Mutex, MutexGuard, TryLockError};
+use std::sync::{Mutex, TryLockError};
 
 use crate::ffi::*;
 use crate::instance::{CallError, CallResult, Instance};
 use crate::logging::Logger;
 use crate::model::Model;
+use crate::registry::Registry;
 use crate::state_machine::Function;
 
 /// Addresses of the live instances of this shared library.
-static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
-
-fn live() -> MutexGuard<'static, BTreeSet<usize>> {
-    // The set stays consistent even if a holder panicked: insert/remove are atomic.
-    LIVE.lock().unwrap_or_else(|p| p.into_inner())
-}
+static LIVE: Registry = Registry::new();
 
 /// What an `fmi2Component` points at.
 struct Component<M: Model> {
@@ -67,7 +62,7 @@ unsafe fn with_instance<M: Model>(
             report_without_instance::<M>(f.name(), "the fmi2Component is NULL");
             return Status::Error.raw();
         }
-        if !live().contains(&(c as usize)) {
+        if !LIVE.contains(c as usize) {
             report_without_instance::<M>(
                 f.name(),
                 &format!(
@@ -249,7 +244,7 @@ pub unsafe fn instantiate<M: Model>(
                     instance: Mutex::new(instance),
                 });
                 let p = Box::into_raw(component);
-                live().insert(p as usize);
+                LIVE.insert(p as usize);
                 p.cast()
             }
             Err(_) => ptr::null_mut(),
@@ -267,9 +262,7 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
             // The standard allows freeing NULL as a no-op.
             return;
         }
-        let mut registry = live();
-        if !registry.contains(&(c as usize)) {
-            drop(registry);
+        if !LIVE.contains(c as usize) {
             report_without_instance::<M>(
                 "fmi2FreeInstance",
                 &format!("{c:p} is not a live instance of this FMU (already freed?)"),
@@ -279,21 +272,22 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
         // SAFETY: registered, hence a live boxed component.
         let component = unsafe { &*(c as *const Component<M>) };
         if matches!(component.instance.try_lock(), Err(TryLockError::WouldBlock)) {
-            drop(registry);
             report_without_instance::<M>(
                 "fmi2FreeInstance",
                 "the instance is busy in another call and was not freed",
             );
             return;
         }
-        registry.remove(&(c as usize));
-        if registry.is_empty() {
-            // An emptied BTreeSet keeps its root node; a new one holds no
-            // memory, so nothing is left behind when the library is unloaded.
-            *registry = BTreeSet::new();
+        if !LIVE.remove(c as usize) {
+            // A concurrent fmi2FreeInstance of the same component won.
+            report_without_instance::<M>(
+                "fmi2FreeInstance",
+                &format!("{c:p} is not a live instance of this FMU (already freed?)"),
+            );
+            return;
         }
-        drop(registry);
-        // SAFETY: removed from the registry, so no later call can reach it.
+        // SAFETY: removed from the registry (by this call alone), so no later
+        // call can reach it.
         drop(unsafe { Box::from_raw(c as *mut Component<M>) });
     })
 }

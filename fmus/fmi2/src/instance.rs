@@ -9,6 +9,7 @@ use crate::description::{Causality, ModelDescription, Variable};
 use crate::ffi::{FMI2_FALSE, FMI2_TRUE, Fmi2Boolean, Fmi2Integer, Status};
 use crate::logging::Logger;
 use crate::model::{Environment, Model, Phase, StepError};
+use crate::set_rules::{self, SetRules};
 use crate::state_bytes::{FORMAT_VERSION, MAGIC, StateError, StateReader, StateWriter};
 use crate::state_machine::{Function, State};
 use crate::uri::file_uri_to_path;
@@ -70,6 +71,8 @@ pub struct Instance<M: Model> {
     /// A parameter changed since the model last took them up.
     reconfigure: bool,
     snapshots: BTreeMap<SnapshotHandle, Box<Snapshot<M>>>,
+    /// What `fmi2Set*` checks, one byte per variable.
+    rules: SetRules,
 }
 
 /// Tolerance for comparing communication points, as a fraction of the step.
@@ -160,6 +163,7 @@ impl<M: Model> Instance<M> {
             dirty: true,
             reconfigure: true,
             snapshots: BTreeMap::new(),
+            rules: SetRules::of(description),
         })
     }
 
@@ -357,33 +361,25 @@ impl<M: Model> Instance<M> {
         }
         // Validate all, then apply all: a rejected call changes nothing. (Two
         // passes rather than a buffer: no allocation on the stepping path.)
-        let mut parameter_changed = false;
+        // The rules' byte per variable decides the common case; anything
+        // else gets the full check, which gives every refusal its reason.
+        let rules = K::rules(&self.rules);
+        let need = match self.state {
+            State::StepComplete => set_rules::WHILE_STEPPING,
+            _ => set_rules::BEFORE_INITIALIZATION,
+        };
+        let mut flags = 0u8;
         for (vr, v) in vrs.iter().zip(input.iter()) {
-            let var = lookup::<M, K>(*vr)?;
-            let settable = match self.state {
-                State::StepComplete => var.settable_while_stepping(),
-                _ => var.settable_before_initialization(),
-            };
-            if !settable {
-                return Err(CallError::error(format!(
-                    "variable '{}' (vr {vr}, {}) has causality {:?}, variability {:?}, initial {:?} and cannot be set in state {}",
-                    var.name,
-                    K::TYPE,
-                    var.causality,
-                    var.variability,
-                    var.initial,
-                    self.state.name()
-                )));
+            let r = rules
+                .get(*vr as usize)
+                .copied()
+                .unwrap_or(set_rules::FULL_CHECK);
+            if r & (need | set_rules::FULL_CHECK) != need || !K::quick(v) {
+                self.check_set::<K>(*vr, v)?;
             }
-            K::check(var, v).map_err(|why| {
-                CallError::error(format!(
-                    "variable '{}' (vr {vr}, {}): {why}",
-                    var.name,
-                    K::TYPE
-                ))
-            })?;
-            parameter_changed |= var.is_parameter();
+            flags |= r;
         }
+        let parameter_changed = flags & set_rules::PARAMETER != 0;
         // Every reference and value was checked above.
         for (vr, v) in vrs.iter().zip(input.iter()) {
             K::store(&mut self.values, *vr as usize, K::accepted(v));
@@ -391,6 +387,35 @@ impl<M: Model> Instance<M> {
         self.dirty = true;
         self.reconfigure |= parameter_changed;
         Ok(())
+    }
+
+    /// The full check of setting `v` at `vr` in the current state.
+    #[cold]
+    #[inline(never)]
+    fn check_set<K: Kind>(&self, vr: u32, v: &K::In<'_>) -> CallResult {
+        let var = lookup::<M, K>(vr)?;
+        let settable = match self.state {
+            State::StepComplete => var.settable_while_stepping(),
+            _ => var.settable_before_initialization(),
+        };
+        if !settable {
+            return Err(CallError::error(format!(
+                "variable '{}' (vr {vr}, {}) has causality {:?}, variability {:?}, initial {:?} and cannot be set in state {}",
+                var.name,
+                K::TYPE,
+                var.causality,
+                var.variability,
+                var.initial,
+                self.state.name()
+            )));
+        }
+        K::check(var, v).map(|_| ()).map_err(|why| {
+            CallError::error(format!(
+                "variable '{}' (vr {vr}, {}): {why}",
+                var.name,
+                K::TYPE
+            ))
+        })
     }
 
     /// `fmi2GetReal`.
@@ -794,6 +819,11 @@ trait Kind {
     fn check(var: &Variable<Self::Decl>, v: &Self::In<'_>) -> Result<Self::Stored, String>;
     /// What is stored for a value [`Kind::check`] accepted.
     fn accepted(v: &Self::In<'_>) -> Self::Stored;
+    /// Whether `v` passes [`Kind::check`] for a variable without a declared
+    /// range (false: ask it).
+    fn quick(v: &Self::In<'_>) -> bool;
+    /// This type's part of the rules.
+    fn rules(r: &SetRules) -> &[u8];
     fn store(values: &mut Values, i: usize, v: Self::Stored);
 }
 
@@ -847,6 +877,12 @@ impl Kind for RealKind {
     fn accepted(v: &f64) -> f64 {
         *v
     }
+    fn quick(v: &f64) -> bool {
+        v.is_finite()
+    }
+    fn rules(r: &SetRules) -> &[u8] {
+        &r.reals
+    }
     fn store(values: &mut Values, i: usize, v: f64) {
         values.reals[i] = v;
     }
@@ -873,6 +909,12 @@ impl Kind for IntegerKind {
     }
     fn accepted(v: &Fmi2Integer) -> i32 {
         *v
+    }
+    fn quick(_v: &Fmi2Integer) -> bool {
+        true
+    }
+    fn rules(r: &SetRules) -> &[u8] {
+        &r.integers
     }
     fn store(values: &mut Values, i: usize, v: i32) {
         values.integers[i] = v;
@@ -910,6 +952,12 @@ impl Kind for BooleanKind {
     fn accepted(v: &Fmi2Boolean) -> bool {
         *v == FMI2_TRUE
     }
+    fn quick(v: &Fmi2Boolean) -> bool {
+        *v == FMI2_TRUE || *v == FMI2_FALSE
+    }
+    fn rules(r: &SetRules) -> &[u8] {
+        &r.booleans
+    }
     fn store(values: &mut Values, i: usize, v: bool) {
         values.booleans[i] = v;
     }
@@ -935,6 +983,12 @@ impl Kind for StringKind {
         s.to_str()
             .map(str::to_owned)
             .map_err(|e| format!("value is not UTF-8 ({e})"))
+    }
+    fn quick(_v: &Option<&CStr>) -> bool {
+        false
+    }
+    fn rules(r: &SetRules) -> &[u8] {
+        &r.strings
     }
     fn accepted(v: &Option<&CStr>) -> String {
         v.and_then(|s| s.to_str().ok())

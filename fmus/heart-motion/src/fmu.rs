@@ -2,7 +2,7 @@
 //! (generated), the model is [`Generator`]. No inputs: every output depends on
 //! the parameters and the time only.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use armc_fmi2::{
     Environment, Model, ModelDescription, Phase, RealRef, StateError, StateReader, StateWriter,
@@ -33,6 +33,9 @@ pub struct HeartMotion {
     time: f64,
     interpolation: Interpolation,
     preview_length: usize,
+    /// Per axis, the preview values at and beyond this index are 0 in the
+    /// values (a step clears only what a longer preview left).
+    preview_written: Cell<usize>,
     preview_step: f64,
     /// Data seconds per simulated second.
     rate: f64,
@@ -127,6 +130,7 @@ impl Model for HeartMotion {
             time: 0.0,
             interpolation: Interpolation::Cubic,
             preview_length: 0,
+            preview_written: Cell::new(0),
             preview_step: 0.0005,
             rate: 1.0,
             origin: 0.0,
@@ -180,8 +184,12 @@ impl Model for HeartMotion {
                 v[RealRef(PREVIEW[i].0 + j as u32)] = f.breathing[i] + f.heartbeat[i];
             }
         }
-        for first in PREVIEW {
-            v.reals_mut(first, MAX_PREVIEW)[self.preview_length.min(MAX_PREVIEW)..].fill(0.0);
+        let length = self.preview_length.min(MAX_PREVIEW);
+        let written = self.preview_written.replace(length);
+        if written > length {
+            for first in PREVIEW {
+                v.reals_mut(first, written)[length..].fill(0.0);
+            }
         }
     }
 
@@ -222,6 +230,8 @@ impl Model for HeartMotion {
         self.interpolation = Interpolation::from_code(v[vr::INTERPOLATION])
             .ok_or_else(|| StateError(Interpolation::CODES.into()))?;
         self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
+        // The values came with the state: clear beyond the preview once.
+        self.preview_written.set(MAX_PREVIEW);
         self.preview_step = v[vr::PREVIEWSTEP];
         self.rate = playback_rate(v).map_err(StateError)?;
         self.ecg_faults = ecg_faults::parse(v.string(vr::ECGFAULTS)).map_err(StateError)?;
