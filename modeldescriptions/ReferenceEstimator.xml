@@ -5044,6 +5044,10 @@
     <ScalarVariable name="zeroPhaseFile" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Empty: online (causal) filters. Otherwise a CSV time,x,y,z (s, mm) filtered forward and backward (zero phase, NOT causal: the offline-filtered data set of Table 5.2), whose split replaces the online filters; absolute, or relative to the FMU resources or the working directory">
       <String start=""/>
     </ScalarVariable>
+    <!-- index 1252 -->
+    <ScalarVariable name="offsetCutoff" valueReference="1240" causality="parameter" variability="fixed" initial="exact" description="Past-cycle modes (ours): cut-off of the first-order low-pass whose output, the slowly changing part of the offset y_err (4.1), is carried over the whole horizon while the rest fades by f[m] (4.2); 0 gives (4.3) exactly">
+      <Real unit="Hz" start="2" min="0" max="1000"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -21,7 +21,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use armc_master::{SystemSpec, parallel, plot};
+use armc_master::{SystemSpec, parallel, plot, results};
 
 use crate::case_systems::{self, Connection};
 use crate::replay;
@@ -55,7 +55,8 @@ pub struct Options {
     /// The data directory (default: $ARMC_DATA_DIR or ../shared/data).
     #[arg(long)]
     data: Option<PathBuf>,
-    /// Keep every run's results.csv (default: only the figure case's).
+    /// Keep every run's results file, results.parquet (default: only the
+    /// figure case's).
     #[arg(long)]
     keep: bool,
     /// Extra `component.variable=value` for every run.
@@ -246,8 +247,10 @@ fn cases(o: &Options) -> Vec<Case> {
         v.push(Case {
             system: 0,
             table: "5.4",
-            name: format!("{name}, thesis form (no delay compensation)"),
-            sets: vec![mode.to_string(), "est.delayCompensation=false".into()],
+            name: format!("{name}, thesis form (no delay compensation, no drift)"),
+            sets: std::iter::once(mode.to_string())
+                .chain(crate::THESIS_ESTIMATOR.map(String::from))
+                .collect(),
             thesis: Thesis::default(),
             arrhythmia: false,
             fault_at: None,
@@ -599,8 +602,11 @@ fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result
     let summary = crate::run_into(system, out, &sets, |r| {
         r.stop_time = Some(stop);
         r.record = Some(recorded(case.system));
+        // Parquet: no float formatting on a loop that runs at 70 times real
+        // time (`armc plot` and pandas read it; the figures' CSVs are beside).
+        r.format = RESULTS;
     })?;
-    let results = out.join("results.csv");
+    let results = out.join(RESULTS.file_name());
     let ten = metrics(
         &results,
         case.system,
@@ -706,6 +712,9 @@ fn record_zero_phase_file(o: &Options, stop: f64) -> Result<PathBuf, String> {
 /// The name of the case the default run shows and draws.
 pub const FIGURE_CASE: &str = "RHMPC, ECG period (4.4)";
 
+/// The format of the cases' results files.
+const RESULTS: results::Format = results::Format::Parquet;
+
 /// The Fig 5.1 grid: the correction order p of (4.2) against the horizon T
 /// (estimator and controller), RHMPC-ECG, closed-loop RMS error over the
 /// first 10 s after the warm-up; `sweep.csv` and the heat map `sweep.png`.
@@ -751,7 +760,7 @@ fn sweep(o: &Options, base: &SystemSpec) -> Result<(), String> {
             };
             let out = o.out.join(format!("sweep-p{p}-T{t}"));
             let r = run_case(system, &case, &quick, &out);
-            let _ = std::fs::remove_file(out.join("results.csv"));
+            let _ = std::fs::remove_file(out.join(RESULTS.file_name()));
             let k = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
             eprintln!(
                 "closed-loop sweep [{k}/72] p = {p}, T = {t}: {}",
@@ -854,7 +863,7 @@ pub fn experiments(o: &Options) -> Result<(), String> {
             }
         );
         if cases[i].name != FIGURE_CASE && !o.keep {
-            let _ = std::fs::remove_file(out.join("results.csv"));
+            let _ = std::fs::remove_file(out.join(RESULTS.file_name()));
         }
         r
     });
@@ -866,7 +875,11 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         && scores[i].is_ok()
     {
         let run = o.out.join(format!("case-{i:02}"));
-        let pngs = figures(&run.join("results.csv"), &o.out.join("figures"), o.warmup)?;
+        let pngs = figures(
+            &run.join(RESULTS.file_name()),
+            &o.out.join("figures"),
+            o.warmup,
+        )?;
         for p in pngs {
             println!("figure: {}", p.display());
         }

@@ -20,6 +20,10 @@ use std::path::{Path, PathBuf};
 use armc_master::simulation::Assignment;
 use armc_master::{RunOptions, Summary, SystemSpec};
 
+/// The ReferenceEstimator's assignments for the thesis's equations as
+/// printed, (4.1)-(4.4): no delay compensation, no carried drift (both ours).
+pub const THESIS_ESTIMATOR: [&str; 2] = ["est.delayCompensation=false", "est.offsetCutoff=0"];
+
 /// The workspace root (for the default system and data paths).
 pub fn workspace_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")

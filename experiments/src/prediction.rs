@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 
 use armc_master::{SystemSpec, parallel, plot};
 
-use crate::replay;
+use crate::{THESIS_ESTIMATOR, replay};
 
 const AXES: [&str; 3] = ["X", "Y", "Z"];
 /// Recording interval in samples.
@@ -78,7 +78,7 @@ struct Estimator {
 const ESTIMATORS: [Estimator; 6] = [
     Estimator {
         name: "constant (4.1)-(4.3), thesis",
-        sets: &["est.mode=0", "est.delayCompensation=false"],
+        sets: &["est.mode=0", THESIS_ESTIMATOR[0], THESIS_ESTIMATOR[1]],
     },
     Estimator {
         name: "constant, delay-compensated",
@@ -86,7 +86,7 @@ const ESTIMATORS: [Estimator; 6] = [
     },
     Estimator {
         name: "ecg (4.4), thesis",
-        sets: &["est.mode=1", "est.delayCompensation=false"],
+        sets: &["est.mode=1", THESIS_ESTIMATOR[0], THESIS_ESTIMATOR[1]],
     },
     Estimator {
         name: "ecg, delay-compensated (default)",
@@ -337,7 +337,8 @@ fn sweep(o: &Options, system: &SystemSpec, d: &DataSet) -> Result<(), String> {
             let mut sets = d.sets.clone();
             sets.extend([
                 "est.mode=0".to_string(),
-                "est.delayCompensation=false".into(),
+                THESIS_ESTIMATOR[0].into(),
+                THESIS_ESTIMATOR[1].into(),
                 format!("est.correctionOrder={p}"),
                 format!("est.horizon={t}"),
                 format!("heart.previewLength={}", (t + 1).min(200)),

@@ -104,7 +104,7 @@ def test_past_cycle_estimate_equals_scipy_filters_and_eq_4_3():
     # (4.1)-(4.3) with N = 1000, T = 50, p = 6 give the estimates, estimate m
     # being sample k + 1 + m after the step that took sample k.
     n_period, t_h, p = 1000, 50, 6
-    e = Estimator({}, ints={"mode": 0, "horizon": t_h}, bools={"delayCompensation": False})
+    e = Estimator({"offsetCutoff": 0.0}, ints={"mode": 0, "horizon": t_h}, bools={"delayCompensation": False})
     rng = np.random.default_rng(7)
     ts = np.arange(3000) * 0.0005
     x = 2 * np.sin(4 * np.pi * ts) + 0.5 * np.cos(8 * np.pi * ts + 1) + 0.1 * rng.standard_normal(len(ts))
@@ -125,6 +125,41 @@ def test_past_cycle_estimate_equals_scipy_filters_and_eq_4_3():
     for k in range(1100, len(x)):
         want = h[k + 1 - n_period: k + 2 + t_h - n_period] + f * (h[k] - h[k - n_period])
         np.testing.assert_allclose(got[k, :t_h + 1], want, rtol=0, atol=1e-9, err_msg=str(k))
+
+
+def test_the_carried_drift_is_scipys_first_order_low_pass_of_the_offset():
+    # Ours beyond (4.3): the drift d, y_err (4.1) through the one-pole low-pass
+    # d[k] = d[k-1] + a (y_err[k] - d[k-1]), a = 1 - exp(-2 pi fc / fs)
+    # (scipy.signal.lfilter with b = [a], a = [1, a - 1], from rest), is carried
+    # over the horizon and only y_err - d fades: estimate m =
+    # h[k+1+m-N] + d[k] + f[m] (y_err[k] - d[k]). h from scipy's filters as above.
+    n_period, t_h, p, fc, fs = 1000, 50, 6, 2.0, 2000.0
+    e = Estimator({"offsetCutoff": fc}, ints={"mode": 0, "horizon": t_h}, bools={"delayCompensation": False})
+    rng = np.random.default_rng(8)
+    ts = np.arange(3000) / fs
+    # A heartbeat on a breathing drift (0.37 Hz), with noise.
+    x = 2 * np.sin(4 * np.pi * ts) + 3 * np.sin(2 * np.pi * 0.37 * ts) + 0.1 * rng.standard_normal(len(ts))
+    names = [f"estimateX{m}" for m in range(t_h + 1)]
+    got = []
+    for k in range(len(x)):
+        e.step([x[k], 0.0, 0.0])
+        got.append(e.get(names))
+    got = np.array(got)
+    s26 = signal.cheby2(2, 10, 26, fs=fs, output="sos")
+    s1 = signal.cheby2(10, 10, 1, fs=fs, output="sos")
+    y26, _ = signal.sosfilt(s26, x, zi=signal.sosfilt_zi(s26) * x[0])
+    b, _ = signal.sosfilt(s1, y26, zi=signal.sosfilt_zi(s1) * x[0])
+    h = y26 - b
+    # y_err[k] = h[k] - h[k - N], the oldest sample standing in before N are in.
+    y_err = h - h[np.maximum(np.arange(len(h)) - n_period, 0)]
+    a = 1 - math.exp(-2 * math.pi * fc / fs)
+    d = signal.lfilter([a], [1, a - 1], y_err)
+    f = 1 - (np.arange(t_h + 1) / t_h) ** p
+    for k in range(1100, len(x)):
+        want = h[k + 1 - n_period: k + 2 + t_h - n_period] + d[k] + f * (y_err[k] - d[k])
+        np.testing.assert_allclose(got[k], want, rtol=0, atol=1e-9, err_msg=str(k))
+    # The drift matters here: (4.3) alone would differ by (1 - f[m]) d[k].
+    assert np.max(np.abs(d[1100:])) > 0.1
 
 
 def test_bad_parameters_are_refused_with_the_reason():

@@ -18,6 +18,9 @@ use crate::zero_phase::ZeroPhase;
 
 /// The largest horizon T (samples).
 pub const MAX_HORIZON: usize = 200;
+/// The drift's cut-off by default (Hz): see [`past_cycle`] and the FMU's
+/// `offsetCutoff`.
+pub const DEFAULT_OFFSET_CUTOFF_HZ: f64 = 2.0;
 /// How long after an R peak its decision may come (s): the histories of the
 /// adaptive mode keep the buffer plus this.
 const DECISION_LATENCY_S: f64 = 0.5;
@@ -65,6 +68,9 @@ pub struct Settings {
     pub period_max: f64,
     /// Read the past cycle ahead by the noise filter's group delay at 2 Hz.
     pub delay_compensation: bool,
+    /// Cut-off (Hz) of the drift δ that the past-cycle modes carry over the
+    /// horizon ([`past_cycle::Drift`]); 0 gives (4.3) as printed.
+    pub offset_cutoff: f64,
     /// The filter pair.
     pub filters: FilterSettings,
     /// The adaptive mode's parameters.
@@ -86,6 +92,7 @@ impl Settings {
             period_min: 0.3,
             period_max: 1.5,
             delay_compensation: true,
+            offset_cutoff: DEFAULT_OFFSET_CUTOFF_HZ,
             filters: FilterSettings::thesis(fs),
             adaptive: AdaptiveSettings::default(),
             confidence_scale: 0.5,
@@ -111,6 +118,8 @@ struct Axis {
     filters: Complementary,
     /// The heartbeat component h, the signal the past-cycle modes predict.
     h: History,
+    /// The slowly changing part of the past-cycle offset.
+    drift: past_cycle::Drift,
     last: Split,
     adaptive: AxisModel,
     /// The previous sample's prediction of this one (position, mm).
@@ -158,6 +167,12 @@ impl Estimator {
                 s.constant_period
             ));
         }
+        if !(s.offset_cutoff.is_finite() && s.offset_cutoff >= 0.0) {
+            return Err(format!(
+                "offsetCutoff {} Hz must be a non-negative number",
+                s.offset_cutoff
+            ));
+        }
         if s.confidence_scale.is_nan() || s.confidence_scale <= 0.0 {
             return Err(format!(
                 "confidenceScale {} mm must be positive",
@@ -187,6 +202,7 @@ impl Estimator {
         let axis = Axis {
             filters: pair,
             h: History::new(s.buffer),
+            drift: past_cycle::Drift::new(s.offset_cutoff, s.fs),
             last: Split::default(),
             adaptive: AxisModel::new(s.buffer, history),
             predicted_next: f64::NAN,
@@ -286,6 +302,7 @@ impl Estimator {
             self.selector.score(k, position);
         }
         let adaptive = self.s.mode == Mode::Adaptive;
+        let n = self.period.period();
         let zp = self.zero_phase.as_ref().map(|z| z.at(k as f64 / fs));
         let mut err = 0.0;
         for (i, ax) in self.axes.iter_mut().enumerate() {
@@ -302,6 +319,7 @@ impl Estimator {
             }
             ax.last = split;
             ax.h.push(split.heartbeat);
+            ax.drift.push(past_cycle::offset(&ax.h, n));
             if adaptive {
                 // The template learns the position itself: the measured one
                 // online (the filtered copy lags), the zero-phase filtered
@@ -321,7 +339,7 @@ impl Estimator {
         }
         if adaptive {
             let m = self.selector.m();
-            let (f_m, n) = (self.f[m], self.period.period());
+            let f_m = self.f[m];
             let predictions = [0, 1, 2].map(|i| {
                 let ax = &self.axes[i];
                 let template = if ax.adaptive.ready() {
@@ -329,7 +347,8 @@ impl Estimator {
                 } else {
                     f64::NAN
                 };
-                let past = past_cycle::estimate(&ax.h, n, self.delay, f_m, m) + ax.last.breathing;
+                let past = past_cycle::estimate(&ax.h, n, self.delay, f_m, ax.drift.value, m)
+                    + ax.last.breathing;
                 [template, past]
             });
             self.selector.record(predictions);
@@ -396,7 +415,14 @@ impl Estimator {
                 let b = ax.last.breathing;
                 out.iter_mut().for_each(|o| *o -= b);
             }
-            _ => past_cycle::predict(&ax.h, self.period.period(), self.delay, f, out),
+            _ => past_cycle::predict(
+                &ax.h,
+                self.period.period(),
+                self.delay,
+                f,
+                ax.drift.value,
+                out,
+            ),
         }
     }
 
@@ -413,6 +439,7 @@ impl Estimator {
         for ax in &self.axes {
             ax.filters.save(w);
             ax.h.save(w);
+            w.put_f64(ax.drift.value);
             for v in [
                 ax.last.filtered,
                 ax.last.breathing,
@@ -449,6 +476,7 @@ impl Estimator {
         for ax in self.axes.iter_mut() {
             ax.filters.load(r)?;
             ax.h.load(r, "heartbeat history")?;
+            ax.drift.value = r.f64("offset drift")?;
             ax.last.filtered = r.f64("filtered")?;
             ax.last.breathing = r.f64("breathing")?;
             ax.last.heartbeat = r.f64("heartbeat")?;

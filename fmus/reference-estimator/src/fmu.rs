@@ -10,6 +10,8 @@
 //! yet taken plus m samples, which is the output time plus m / sampleRate
 //! whenever the steps are whole samples.
 
+use std::cell::Cell;
+
 use armc_fmi2::sampling::samples_in_step;
 use armc_fmi2::{
     Environment, Model, ModelDescription, Phase, RealRef, StateError, StateReader, StateWriter,
@@ -42,6 +44,10 @@ pub struct ReferenceEstimatorFmu {
     env: Environment,
     estimator: Option<Estimator>,
     start_time: f64,
+    /// Per axis, the estimates at and beyond this index are 0 in the values
+    /// (so a step writes m = 0..=T and clears only what a longer horizon
+    /// of an earlier configuration left).
+    written: Cell<usize>,
 }
 
 fn non_negative(v: &Values, r: armc_fmi2::IntegerRef, name: &str) -> Result<usize, String> {
@@ -67,6 +73,7 @@ fn settings(v: &Values) -> Result<Settings, String> {
         period_min: v[vr::PERIODMIN],
         period_max: v[vr::PERIODMAX],
         delay_compensation: v[vr::DELAYCOMPENSATION],
+        offset_cutoff: v[vr::OFFSETCUTOFF],
         filters: FilterSettings {
             noise: Cheby2 {
                 order: non_negative(v, vr::NOISEORDER, "noiseOrder")?,
@@ -109,7 +116,7 @@ impl ReferenceEstimatorFmu {
 }
 
 impl Model for ReferenceEstimatorFmu {
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION
@@ -134,15 +141,21 @@ impl Model for ReferenceEstimatorFmu {
     fn calculate_values(&self, v: &mut Values) {
         let Some(e) = &self.estimator else { return };
         let t = e.settings().horizon;
-        let mut out = [0.0; MAX_HORIZON + 1];
+        let written = self.written.replace(t + 1);
         for i in 0..3 {
-            let previews = v.reals(PREVIEW[i], PREVIEW_LENGTH);
-            let preview = |j: usize| previews[j.clamp(1, PREVIEW_LENGTH) - 1];
-            e.predict_axis(i, Some(&preview), &mut out[..=t]);
             // estimate m for m = 0..=T, 0 beyond.
-            let estimates = v.reals_mut(ESTIMATE[i], MAX_HORIZON + 1);
-            estimates[..=t].copy_from_slice(&out[..=t]);
-            estimates[t + 1..].fill(0.0);
+            if e.settings().mode == Mode::Exact {
+                let mut out = [0.0; MAX_HORIZON + 1];
+                let previews = v.reals(PREVIEW[i], PREVIEW_LENGTH);
+                let preview = |j: usize| previews[j.clamp(1, PREVIEW_LENGTH) - 1];
+                e.predict_axis(i, Some(&preview), &mut out[..=t]);
+                v.reals_mut(ESTIMATE[i], t + 1).copy_from_slice(&out[..=t]);
+            } else {
+                e.predict_axis(i, None, v.reals_mut(ESTIMATE[i], t + 1));
+            }
+            if written > t + 1 {
+                v.reals_mut(ESTIMATE[i], written)[t + 1..].fill(0.0);
+            }
             let s = e.split(i);
             v[BREATHING[i]] = s.breathing;
             v[HEARTBEAT[i]] = s.heartbeat;
@@ -198,6 +211,8 @@ impl Model for ReferenceEstimatorFmu {
 
     fn load(&mut self, v: &Values, r: &mut StateReader<'_>) -> Result<(), StateError> {
         self.start_time = r.f64("start time")?;
+        // The values came with the state: clear beyond the horizon once.
+        self.written.set(MAX_HORIZON + 1);
         self.estimator = if r.bool("estimator initialised")? {
             // Built from the saved parameters, then filled with the saved state.
             let mut e = self.build(v).map_err(StateError)?;

@@ -8,6 +8,18 @@
 //! y_est[k + m] = y[k + m − N] + f[m] · y_err[k]           (4.3)
 //! ```
 //!
+//! Ours, beyond the thesis: a drift δ, the part of the offset that changes
+//! slowly (a first-order low-pass of y_err[k], see [`Drift`]), is carried
+//! over the whole horizon and only the rest fades,
+//! y_est[k + m] = y[k + m − N] + δ[k] + f[m] · (y_err[k] − δ[k]). The
+//! heartbeat h the estimator predicts is the noise-filtered position minus
+//! the breathing filter's output, and a causal 1 Hz low-pass lags the
+//! 0.37 Hz breathing (and its harmonics) by about 0.2 s, so h keeps a
+//! breathing residue of about half the breathing's amplitude that is not
+//! periodic with the heartbeat: the past cycle, N samples back, sits on
+//! another level of it, and (4.3) falls back onto that level at the
+//! horizon. δ = 0 (cut-off 0) gives (4.3) exactly.
+//!
 //! Here k is the last sample taken and the outputs are for the samples after
 //! it: output m (m = 0..T) is the estimate of sample k + 1 + m, with weight
 //! f[m], so that output 0 is the next sample and output T is T + 1 ahead.
@@ -33,28 +45,54 @@ pub fn correction_weights(horizon: usize, order: f64) -> Vec<f64> {
 }
 
 /// y_err[k] = y[k] − y[k − N]   (4.1), k the last sample taken.
-fn offset(y: &History, n: usize) -> f64 {
+pub fn offset(y: &History, n: usize) -> f64 {
     let k = y.pushed() as i64 - 1;
     y.at_clamped(k) - y.at_clamped(k - n as i64)
 }
 
-/// The estimate of sample k + 1 + m alone, with the weight `f_m` = f[m].
-pub fn estimate(y: &History, n: usize, d: usize, f_m: f64, m: usize) -> f64 {
+/// The slowly changing part δ of the offset y_err: a first-order low-pass
+/// δ[k] = δ[k − 1] + α (y_err[k] − δ[k − 1]), α = 1 − exp(−2π f_c / f_s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drift {
+    alpha: f64,
+    /// δ[k] (the signal's unit).
+    pub value: f64,
+}
+
+impl Drift {
+    /// The low-pass of cut-off `cutoff_hz` at rate `fs`; 0 Hz keeps δ = 0.
+    pub fn new(cutoff_hz: f64, fs: f64) -> Drift {
+        Drift {
+            alpha: 1.0 - (-2.0 * std::f64::consts::PI * cutoff_hz / fs).exp(),
+            value: 0.0,
+        }
+    }
+
+    /// Takes y_err[k].
+    pub fn push(&mut self, y_err: f64) {
+        self.value += self.alpha * (y_err - self.value);
+    }
+}
+
+/// The estimate of sample k + 1 + m alone, with the weight `f_m` = f[m] and
+/// the drift `drift` = δ[k].
+pub fn estimate(y: &History, n: usize, d: usize, f_m: f64, drift: f64, m: usize) -> f64 {
     let k = y.pushed() as i64 - 1;
-    y.at_clamped(k + 1 + m as i64 - n as i64 + d as i64) + f_m * offset(y, n)
+    y.at_clamped(k + 1 + m as i64 - n as i64 + d as i64) + drift + f_m * (offset(y, n) - drift)
 }
 
 /// Writes the estimates of samples k + 1 .. k + 1 + T into `out` (length
 /// T + 1, weights `f` of the same length) from the history `y`, period `n`
-/// and delay compensation `d` samples; needs n ≥ T + 1 + d (the caller's
-/// period bounds guarantee it).
-pub fn predict(y: &History, n: usize, d: usize, f: &[f64], out: &mut [f64]) {
+/// and delay compensation `d` samples, with the drift `drift` = δ[k] (0:
+/// (4.3) as printed); needs n ≥ T + 1 + d (the caller's period bounds
+/// guarantee it).
+pub fn predict(y: &History, n: usize, d: usize, f: &[f64], drift: f64, out: &mut [f64]) {
     let k = y.pushed() as i64 - 1;
-    let y_err = offset(y, n);
-    // y_est[k + 1 + m] = y[k + 1 + m − N + D] + f[m] y_err[k]   (4.3)
+    let fast = offset(y, n) - drift;
+    // y_est[k + 1 + m] = y[k + 1 + m − N + D] + δ[k] + f[m] (y_err[k] − δ[k])   (4.3)
     y.copy_clamped(k + 1 - n as i64 + d as i64, out);
     for (o, f) in out.iter_mut().zip(f) {
-        *o += f * y_err;
+        *o += drift + f * fast;
     }
 }
 
@@ -86,7 +124,7 @@ mod tests {
         for i in 0..2500 {
             y.push(s(i));
         }
-        predict(&y, n, 0, &f, &mut out);
+        predict(&y, n, 0, &f, 0.0, &mut out);
         for (m, o) in out.iter().enumerate() {
             assert!((o - s(2500 + m as i64)).abs() < 1e-12, "m = {m}");
         }
@@ -103,9 +141,49 @@ mod tests {
         }
         let f = correction_weights(50, 6.0);
         let mut out = vec![0.0; 51];
-        predict(&y, n, 0, &f, &mut out);
+        predict(&y, n, 0, &f, 0.0, &mut out);
         for m in 0..=50 {
             assert!((out[m] - f[m]).abs() < 1e-12, "m = {m}");
         }
+    }
+
+    #[test]
+    fn the_drift_is_carried_over_the_horizon_and_the_rest_fades() {
+        // The jump of the test above, 1, of which δ = 0.25 is drift: output m
+        // carries 0.25 + f[m] · 0.75, all of it at m = 0 and 0.25 at T.
+        let n = 800;
+        let mut y = History::new(1300);
+        for i in 0..2000 {
+            y.push(if i >= 1500 { 1.0 } else { 0.0 });
+        }
+        let f = correction_weights(50, 6.0);
+        let mut out = vec![0.0; 51];
+        predict(&y, n, 0, &f, 0.25, &mut out);
+        for m in 0..=50 {
+            let want = 0.25 + f[m] * 0.75;
+            assert!((out[m] - want).abs() < 1e-12, "m = {m}");
+            assert!((estimate(&y, n, 0, f[m], 0.25, m) - want).abs() < 1e-12);
+        }
+        assert_eq!(out[0], 1.0);
+        assert!((out[50] - 0.25).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_drift_is_a_first_order_low_pass() {
+        // A step of y_err: δ reaches 1 − e^{−1} after one time constant
+        // 1/(2π f_c) (the discrete low-pass's exact step response is
+        // 1 − (1 − α)^k with 1 − α = e^{−2π f_c / f_s}).
+        let (fc, fs) = (2.0, 2000.0);
+        let mut d = Drift::new(fc, fs);
+        let tau = (fs / (2.0 * std::f64::consts::PI * fc)).round() as usize;
+        for _ in 0..tau {
+            d.push(1.0);
+        }
+        let want = 1.0 - (-(tau as f64) * 2.0 * std::f64::consts::PI * fc / fs).exp();
+        assert!((d.value - want).abs() < 1e-12, "{}", d.value);
+        assert!((d.value - (1.0 - (-1.0f64).exp())).abs() < 1e-3);
+        let mut off = Drift::new(0.0, fs);
+        off.push(5.0);
+        assert_eq!(off.value, 0.0);
     }
 }

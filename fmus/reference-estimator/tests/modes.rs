@@ -44,7 +44,7 @@ fn run_ecg(
 fn max_error(y: &History, n: usize, truth: impl Fn(i64) -> f64) -> f64 {
     let f = correction_weights(T, 6.0);
     let mut out = vec![0.0; T + 1];
-    predict(y, n, 0, &f, &mut out);
+    predict(y, n, 0, &f, 0.0, &mut out);
     let k = y.pushed() as i64 - 1;
     out.iter()
         .enumerate()
