@@ -2752,6 +2752,12 @@
     <ScalarVariable name="sensorFault" valueReference="5" causality="input" variability="discrete" description="The heart position measurement is saturated or invalid (e.g. the whisker sensor out of range): the feedforward off at once (no fade), the safe mode as safeFollowsHeart says">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="disturbanceObserver" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="RHMPC (ours, beyond the thesis): the observer also estimates a constant input disturbance d (a torque the model does not know: a payload's weight) and the control applies u - d_hat (offset-free tracking); off: the observer of A.3">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbancePole" valueReference="669" causality="parameter" variability="fixed" initial="exact" description="Pole of the disturbance estimate's error dynamics (with disturbanceObserver; the other four are observerPole1..4)">
+      <Real unit="1" start="0.995" min="-0.999" max="0.999"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

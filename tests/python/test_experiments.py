@@ -164,3 +164,23 @@ def test_the_tuned_rhmpc_ecg_case_beats_table_5_1s_weights():
     assert tuned < 0.4 and tuned < 0.8 * table_5_1, (tuned, table_5_1)
     ssd = next((out / "systems").glob("*tuned-armc-dask*.ssd")).read_text()
     assert '<ssv:Parameter name="horizon"><ssv:Integer value="76"/>' in ssd
+
+
+def test_the_payload_raises_rhmpc_ecgs_error_less_than_pds():
+    """Table A.2's order (the thesis, on the PHANToM: PD +17 %, RHMPC-ECG
+    +12 %): the 6.519 g payload on the rigid-body plant, first 10 s. Our
+    loop's RHMPC estimates the payload's weight as an input disturbance
+    (`disturbanceObserver`, on in systems/armc_loop.ssd); PD has no such
+    term and keeps an offset (measured +14 % against -2 %)."""
+    out = ROOT / "out" / "test-experiments-payload"
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick",
+                          "--only", "rigid-body plant", "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    rows = {}
+    for line in (out / "tables.md").read_text().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if cells and cells[0] in ("PD", "RHMPC-ECG"):
+            rows[cells[0]] = float(cells[2]) / float(cells[1]) - 1.0
+    assert set(rows) == {"PD", "RHMPC-ECG"}, rows
+    assert rows["RHMPC-ECG"] < rows["PD"], rows
+    assert rows["PD"] > 0.05, rows

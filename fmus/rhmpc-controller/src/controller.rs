@@ -83,6 +83,9 @@ pub struct Settings {
     pub terminal: Terminal,
     /// Observer poles.
     pub observer_poles: [f64; 4],
+    /// RHMPC: estimate a constant input disturbance with this error pole
+    /// and apply u − d̂ ([`Observer::with_disturbance`]); None: (A.3).
+    pub disturbance_pole: Option<f64>,
     /// The pole-placement design.
     pub pp: PlacementSpec,
     /// Per axis.
@@ -186,8 +189,11 @@ impl Controller {
                     LawState::PolePlacement(PolePlacement::new(&model, &poles).map_err(name)?)
                 }
             };
-            let observer = Observer::new(&model, &s.observer_poles)
-                .map_err(|e| name(format!("observer: {e}")))?;
+            let observer = match (s.law, s.disturbance_pole) {
+                (Law::Rhmpc, Some(p)) => Observer::with_disturbance(&model, &s.observer_poles, p),
+                _ => Observer::new(&model, &s.observer_poles),
+            }
+            .map_err(|e| name(format!("observer: {e}")))?;
             if a.torque_limit.is_nan() || a.torque_limit < 0.0 {
                 return Err(name(format!(
                     "torque limit {} N·mm must not be negative",
@@ -222,6 +228,7 @@ impl Controller {
             let c0 = ax.model.c[0];
             ax.observer.state.fill(0.0);
             ax.observer.state[0] = y / c0;
+            ax.observer.disturbance = 0.0;
         }
     }
 
@@ -272,7 +279,8 @@ impl Controller {
                         *r = ref_at(m + 1);
                     }
                     let u = c.control(x, &self.reference);
-                    (u.feedback, u.feedforward)
+                    // Less the estimated input disturbance (0 without one).
+                    (u.feedback - ax.observer.disturbance, u.feedforward)
                 }
                 LawState::Pd(pd) => (pd.control(ref_at(1), y, x), 0.0),
                 LawState::PolePlacement(pp) => {
@@ -317,14 +325,15 @@ impl Controller {
         &self.s
     }
 
-    /// The numbers that make the state: per axis torque, parts, compensation
-    /// and the observer state, then w, then the compensation's last joint
-    /// angles (NaN before the first step).
+    /// The numbers that make the state: per axis torque, parts, compensation,
+    /// the observer state and its disturbance estimate, then w, then the
+    /// compensation's last joint angles (NaN before the first step).
     pub fn state_values(&self) -> Vec<f64> {
         let mut v = Vec::new();
         for ax in &self.axes {
             v.extend([ax.torque, ax.parts.0, ax.parts.1, ax.compensation]);
             v.extend(ax.observer.state.iter());
+            v.push(ax.observer.disturbance);
         }
         v.push(self.weight);
         let previous = self.compensation.as_ref().and_then(Compensation::previous);
@@ -334,7 +343,7 @@ impl Controller {
 
     /// Restores what [`Controller::state_values`] gave.
     pub fn restore(&mut self, v: &[f64]) -> Result<(), String> {
-        let per = 4 + 4;
+        let per = 4 + 4 + 1;
         if v.len() != 3 * per + 4 {
             return Err(format!(
                 "{} state values, expected {}",
@@ -346,7 +355,8 @@ impl Controller {
             ax.torque = c[0];
             ax.parts = (c[1], c[2]);
             ax.compensation = c[3];
-            ax.observer.state.copy_from_slice(&c[4..per]);
+            ax.observer.state.copy_from_slice(&c[4..8]);
+            ax.observer.disturbance = c[8];
         }
         self.weight = v[3 * per].clamp(0.0, 1.0);
         if let Some(c) = &mut self.compensation {

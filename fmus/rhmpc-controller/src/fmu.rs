@@ -103,6 +103,7 @@ fn settings(v: &Values) -> Result<Settings, String> {
         } else {
             Terminal::Consistent
         },
+        disturbance_pole: v[vr::DISTURBANCEOBSERVER].then(|| v[vr::DISTURBANCEPOLE]),
         observer_poles: [
             v[vr::OBSERVERPOLE1],
             v[vr::OBSERVERPOLE2],
@@ -127,7 +128,7 @@ fn settings(v: &Values) -> Result<Settings, String> {
 }
 
 impl Model for RhmpcControllerFmu {
-    const STATE_VERSION: u32 = 2;
+    const STATE_VERSION: u32 = 3;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION

@@ -7,8 +7,23 @@
 //! with L_p from Ackermann's formula ([`crate::placement`]): the observer's
 //! error dynamics Φ − L_p H get the poles pᵢ (the thesis chose them between
 //! 0.5 and 0.9).
+//!
+//! Optionally (ours, beyond the thesis) the observer also estimates a
+//! constant input disturbance d, a torque the model does not know (a
+//! payload's weight, a friction or gravity residue): the model augmented
+//! with d[k+1] = d[k],
+//!
+//! ```text
+//! x̄[k+1] = Φ x̄[k] + Γ (u[k] + d̂[k]) + L_x (y[k] − H x̄[k])
+//! d̂[k+1] = d̂[k] + l_d (y[k] − H x̄[k])
+//! ```
+//!
+//! with [L_x; l_d] placed by Ackermann's formula on the augmented pair
+//! ([Φ Γ; 0 1], [H 0]) at the poles pᵢ and p_d. A controller that applies
+//! u − d̂ cancels d in steady state (offset-free tracking). Without it
+//! d̂ = 0 and l_d = 0, and the step is (A.3) to the bit.
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector, RowDVector};
 
 use crate::placement::observer_gain;
 
@@ -21,6 +36,10 @@ pub struct Observer {
     pub gain: DVector<f64>,
     /// The estimate x̄[k].
     pub state: DVector<f64>,
+    /// The input disturbance estimate d̂[k] (torque; 0 without one).
+    pub disturbance: f64,
+    /// Its gain l_d (0 without one).
+    disturbance_gain: f64,
     /// Scratch for the next estimate (a step allocates nothing).
     next: DVector<f64>,
 }
@@ -31,7 +50,36 @@ impl Observer {
         Ok(Observer {
             gain: observer_gain(&m.phi, &m.c, poles)?,
             state: DVector::zeros(m.phi.nrows()),
+            disturbance: 0.0,
+            disturbance_gain: 0.0,
             next: DVector::zeros(m.phi.nrows()),
+        })
+    }
+
+    /// An observer that also estimates a constant input disturbance, its
+    /// error dynamics at `poles` and `disturbance_pole`.
+    pub fn with_disturbance(
+        m: &Discrete,
+        poles: &[f64],
+        disturbance_pole: f64,
+    ) -> Result<Observer, String> {
+        let n = m.phi.nrows();
+        // [Φ Γ; 0 1] and [H 0].
+        let mut phi = DMatrix::zeros(n + 1, n + 1);
+        phi.view_mut((0, 0), (n, n)).copy_from(&m.phi);
+        phi.view_mut((0, n), (n, 1)).copy_from(&m.gamma);
+        phi[(n, n)] = 1.0;
+        let mut h = RowDVector::zeros(n + 1);
+        h.columns_mut(0, n).copy_from(&m.c);
+        let mut all = poles.to_vec();
+        all.push(disturbance_pole);
+        let gain = observer_gain(&phi, &h, &all)?;
+        Ok(Observer {
+            gain: gain.rows(0, n).into_owned(),
+            state: DVector::zeros(n),
+            disturbance: 0.0,
+            disturbance_gain: gain[n],
+            next: DVector::zeros(n),
         })
     }
 
@@ -41,9 +89,10 @@ impl Observer {
         let hx: f64 = m.c.iter().zip(self.state.iter()).map(|(c, x)| c * x).sum();
         let innovation = y - hx;
         self.next.gemv(1.0, &m.phi, &self.state, 0.0);
-        self.next.axpy(u, &m.gamma, 1.0);
+        self.next.axpy(u + self.disturbance, &m.gamma, 1.0);
         self.next.axpy(innovation, &self.gain, 1.0);
         std::mem::swap(&mut self.state, &mut self.next);
+        self.disturbance += self.disturbance_gain * innovation;
     }
 }
 
@@ -73,5 +122,48 @@ mod tests {
             obs.state,
             x
         );
+    }
+
+    #[test]
+    fn a_constant_input_disturbance_is_estimated() {
+        // The model driven by u + d with d = 0.7 unknown to the observer:
+        // the augmented observer's error dynamics are at its poles, so its
+        // d̂ converges on 0.7 and x̄ on x; the plain observer's x̄ does not.
+        let m = ReducedAxis::new(&AXES[1])
+            .unwrap()
+            .model()
+            .discretise(0.0005);
+        let poles = [0.5, 0.6, 0.7, 0.8];
+        let mut aug = Observer::with_disturbance(&m, &poles, 0.9).unwrap();
+        let mut plain = Observer::new(&m, &poles).unwrap();
+        // The augmented error dynamics have exactly the requested poles.
+        let n = m.phi.nrows();
+        let mut a = DMatrix::zeros(n + 1, n + 1);
+        a.view_mut((0, 0), (n, n)).copy_from(&m.phi);
+        a.view_mut((0, n), (n, 1)).copy_from(&m.gamma);
+        a[(n, n)] = 1.0;
+        let mut l = DVector::zeros(n + 1);
+        l.rows_mut(0, n).copy_from(&aug.gain);
+        l[n] = aug.disturbance_gain;
+        let mut hc = RowDVector::zeros(n + 1);
+        hc.columns_mut(0, n).copy_from(&m.c);
+        let err = &a - &l * &hc;
+        let mut ev: Vec<f64> = err.complex_eigenvalues().iter().map(|z| z.re).collect();
+        ev.sort_by(f64::total_cmp);
+        for (got, want) in ev.iter().zip([0.5, 0.6, 0.7, 0.8, 0.9]) {
+            assert!((got - want).abs() < 1e-6, "{ev:?}");
+        }
+        let d = 0.7;
+        let mut x = DVector::from_row_slice(&[0.3, -0.1, 0.02, 0.01]);
+        for k in 0..400 {
+            let u = (k as f64 * 0.05).sin();
+            let y = (&m.c * &x)[(0, 0)];
+            aug.step(&m, y, u);
+            plain.step(&m, y, u);
+            x = &m.phi * &x + &m.gamma * (u + d);
+        }
+        assert!((aug.disturbance - d).abs() < 1e-9, "{}", aug.disturbance);
+        assert!((&aug.state - &x).norm() < 1e-9 * x.norm());
+        assert!((&plain.state - &x).norm() > 1e-3 * x.norm());
     }
 }

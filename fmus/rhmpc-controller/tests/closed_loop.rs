@@ -22,10 +22,27 @@ fn reference(t: f64) -> f64 {
 /// RMS tracking error over 1-4 s (mm), RMS torque (N·mm) and the
 /// reference's RMS, for axis `i` with weights `w`.
 fn track(i: usize, w: Weights, poles: [f64; 4]) -> (f64, f64, f64) {
+    track_disturbed(i, w, poles, 0.0, None)
+}
+
+/// As [`track`], with a constant torque `d` (N·mm) added at the plant's
+/// input that the controller does not know, and the observer estimating an
+/// input disturbance with error pole `disturbance_pole` (the control then
+/// applies u − d̂).
+fn track_disturbed(
+    i: usize,
+    w: Weights,
+    poles: [f64; 4],
+    d: f64,
+    disturbance_pole: Option<f64>,
+) -> (f64, f64, f64) {
     let reduced = ReducedAxis::new(&AXES[i]).unwrap();
     let model = reduced.model().discretise(H);
     let ctrl = Rhmpc::new(&model, T, w, Terminal::Consistent).unwrap();
-    let mut obs = Observer::new(&model, &poles).unwrap();
+    let mut obs = match disturbance_pole {
+        Some(p) => Observer::with_disturbance(&model, &poles, p).unwrap(),
+        None => Observer::new(&model, &poles).unwrap(),
+    };
     let plant = DiscreteAxis::new(&AXES[i], H);
     let mut x: SVector<f64, N> = plant.rest_state(0.0);
     let (mut e2, mut u2, mut r2, mut n) = (0.0, 0.0, 0.0, 0.0);
@@ -36,7 +53,7 @@ fn track(i: usize, w: Weights, poles: [f64; 4]) -> (f64, f64, f64) {
         for (m, v) in y_est.iter_mut().enumerate() {
             *v = reference(t + m as f64 * H);
         }
-        let u = ctrl.control(&obs.state, &y_est).total();
+        let u = ctrl.control(&obs.state, &y_est).total() - obs.disturbance;
         if t >= 1.0 {
             e2 += (y - reference(t)).powi(2);
             u2 += u * u;
@@ -44,10 +61,30 @@ fn track(i: usize, w: Weights, poles: [f64; 4]) -> (f64, f64, f64) {
             n += 1.0;
         }
         obs.step(&model, y, u);
-        plant.step(&mut x, u);
+        plant.step(&mut x, u + d);
         let _: &DVector<f64> = &obs.state;
     }
     ((e2 / n).sqrt(), (u2 / n).sqrt(), (r2 / n).sqrt())
+}
+
+#[test]
+fn the_disturbance_observer_rejects_an_unknown_constant_torque() {
+    // 10 N·mm at axis 2's input, about what a 6.519 g payload's weight makes
+    // 150 mm out (Table A.2): the plain observer (A.3) leaves a tracking
+    // offset; the observer that estimates it (pole 0.995, the default of
+    // `disturbancePole`) brings the error back to within 10 % of the
+    // undisturbed one.
+    let (w, poles) = (Weights::table_5_1(1), [0.8, 0.85, 0.9, 0.9]);
+    let (clean, _, _) = track_disturbed(1, w, poles, 0.0, None);
+    let (plain, _, _) = track_disturbed(1, w, poles, 10.0, None);
+    let (rejected, _, _) = track_disturbed(1, w, poles, 10.0, Some(0.995));
+    let (clean_d, _, _) = track_disturbed(1, w, poles, 0.0, Some(0.995));
+    eprintln!(
+        "clean {clean:.5}, disturbed {plain:.5}, with d̂ {rejected:.5} (clean with d̂ {clean_d:.5}) mm"
+    );
+    assert!(plain > 2.0 * clean, "{plain} against {clean}");
+    assert!(rejected < 1.1 * clean_d, "{rejected} against {clean_d}");
+    assert!(clean_d < 1.1 * clean, "{clean_d} against {clean}");
 }
 
 #[test]
@@ -109,6 +146,7 @@ fn the_safe_mode_follows_the_heart_or_holds_still() {
             horizon: T,
             terminal: Terminal::Consistent,
             observer_poles: [0.8, 0.85, 0.9, 0.9],
+            disturbance_pole: None,
             pp: PlacementSpec {
                 frequency: 24.0,
                 damping: 0.3,
