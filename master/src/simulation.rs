@@ -702,22 +702,37 @@ fn simulate(
         started: Instant::now(),
         total: n_steps,
     };
+    // Which components are at a communication point of theirs (n a multiple
+    // of their step factor), kept by counters: a u64 division per operation
+    // and step cost more than the master's other work on small models.
+    let mut next_due = vec![0u64; factors.len()];
+    let mut due = vec![false; factors.len()];
+    let mut next_row = 0u64;
     for n in 0..=n_steps {
         let t = t0 + n as f64 * h;
+        for ((d, next), &m) in due.iter_mut().zip(&mut next_due).zip(&factors) {
+            *d = n == *next;
+            if *d {
+                *next = n + m;
+            }
+        }
         run.release(n);
         for op in &step_ops {
-            if n.is_multiple_of(factors[op.comp()]) {
+            if due[op.comp()] {
                 run.execute(op, t)?;
             }
         }
-        if n.is_multiple_of(record_every) || n == n_steps {
+        if n == next_row || n == n_steps {
             shared.row(t, recorded.iter().map(|o| run.published[*o]))?;
+            if n == next_row {
+                next_row = n + record_every;
+            }
         }
         if n == n_steps {
             break;
         }
         for (ci, &m) in factors.iter().enumerate() {
-            if n.is_multiple_of(m) && n + m <= n_steps {
+            if due[ci] && n + m <= n_steps {
                 let hc = m as f64 * h;
                 run.components[ci].call("fmi2DoStep", t, |i| i.do_step(t, hc, true).map(drop))?;
                 run.read_after_step(ci, n + m, t + hc)?;
