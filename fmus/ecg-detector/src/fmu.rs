@@ -79,7 +79,7 @@ fn or_unknown(x: Option<f64>) -> f64 {
 }
 
 impl Model for EcgDetectorFmu {
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION

@@ -3,11 +3,18 @@
 //! zero crossing is the wave's peak; Martinez et al. 2004 use the same rule).
 //!
 //! After each QRS at R_k the T wave is searched in
-//! [R_k + 100 ms, R_k + min(450 ms, 0.6 RR)], and decided as soon as that
-//! window has passed through the transform; the P wave of beat k + 1 is
-//! searched in [R_{k+1} − 300 ms, R_{k+1} − 50 ms], and decided when that QRS
-//! is. A wave counts if its pair is at least a fraction of the QRS's size at
-//! the same scale.
+//! [max(R_k + 100 ms, QRS offset + 40 ms), R_k + min(450 ms, 0.6 RR)], and
+//! decided as soon as that window has passed through the transform; the P
+//! wave of beat k + 1 is searched in [R_{k+1} − 300 ms, min(R_{k+1} − 50 ms,
+//! QRS onset − 10 ms)] (never before the previous T window's end), and
+//! decided when that QRS is. The QRS onset and offset come from W_2^2, as in
+//! Martinez et al. 2004: the first and last modulus maxima of the complex
+//! (at least a quarter of its largest), then the sample before (onset) or
+//! after (offset) where |W_2^2| falls below 15 % of that maximum's. For a
+//! normal QRS the fixed bounds hold; a wide one (bundle branch block, a
+//! ventricular beat) moves them, so that its tail is not taken for a T wave
+//! nor its start for a P. A wave counts if its pair is at least a fraction
+//! of the QRS's size at the same scale.
 //!
 //! A P wave leads its QRS by a steady PR interval, so after the first beat a
 //! P pair counts only within [`WaveSettings::pr_tolerance`] of the median PR
@@ -79,6 +86,10 @@ pub struct WaveSettings {
     /// peak) is within this of the median of the recent beats' (s): a real P
     /// leads its QRS steadily.
     pub pr_tolerance: f64,
+    /// The T window starts at least this long after the QRS offset (s).
+    pub t_after_qrs: f64,
+    /// The P window ends at least this long before the QRS onset (s).
+    pub p_before_qrs: f64,
 }
 
 impl Default for WaveSettings {
@@ -90,6 +101,8 @@ impl Default for WaveSettings {
             t_threshold: 0.01,
             p_threshold: 0.015,
             pr_tolerance: 0.05,
+            t_after_qrs: 0.04,
+            p_before_qrs: 0.01,
         }
     }
 }
@@ -102,6 +115,8 @@ pub struct WaveDetector {
     resampler: Resampler,
     /// Working-rate W_2^4 (index = working sample), the last few seconds.
     w4: VecDeque<f64>,
+    /// Working-rate W_2^2, the same samples (the QRS onset and offset).
+    w2: VecDeque<f64>,
     /// Working-rate signal samples, aligned with `w4`'s indices minus the delay.
     xs: VecDeque<f64>,
     w4_start: u64,
@@ -127,6 +142,14 @@ pub const PR_HISTORY: usize = 3;
 /// no history: P onset to QRS onset is normally 120–200 ms, and the P peak
 /// and the R peak each lie some 20–50 ms after their onsets.
 pub const PR_RANGE: (f64, f64) = (0.11, 0.21);
+
+/// A modulus maximum of W_2^2 belongs to the QRS complex if at least this
+/// fraction of the complex's largest.
+pub const QRS_MAXIMUM: f64 = 0.25;
+
+/// The QRS onset and offset: where |W_2^2| falls below this fraction of the
+/// complex's first or last maximum.
+pub const QRS_EDGE: f64 = 0.15;
 
 /// RR intervals kept for [`irregular_rr`]: eight successive changes.
 const RR_HISTORY: usize = 9;
@@ -156,6 +179,7 @@ impl WaveDetector {
             s,
             resampler: Resampler::new(fs),
             w4: VecDeque::new(),
+            w2: VecDeque::new(),
             xs: VecDeque::new(),
             w4_start: 0,
             wt: Dyadic::new(),
@@ -172,6 +196,48 @@ impl WaveDetector {
     fn w4_at(&self, m: f64) -> Option<f64> {
         let i = (m + Dyadic::delay(4)).round() as i64 - self.w4_start as i64;
         (i >= 0).then(|| self.w4.get(i as usize).copied()).flatten()
+    }
+
+    /// W_2^2 at the signal's working sample `m` (integer, delay removed), if kept.
+    fn w2_at(&self, m: i64) -> Option<f64> {
+        let i = m + Dyadic::delay(2).round() as i64 - self.w4_start as i64;
+        (i >= 0).then(|| self.w2.get(i as usize).copied()).flatten()
+    }
+
+    /// The QRS onset (`after` false) or offset (true) of the complex whose
+    /// R peak is at `r` (s), from W_2^2: the first (last) modulus maximum of
+    /// at least [`QRS_MAXIMUM`] of the largest in [R − 120 ms, R + 120 ms],
+    /// then the first sample before (after) it, within 80 ms, where |W_2^2|
+    /// falls below [`QRS_EDGE`] of that maximum's. None where the window is
+    /// not kept or no edge is found.
+    fn qrs_edge(&self, r: f64, after: bool) -> Option<f64> {
+        let rm = (r * WORKING_RATE).round() as i64;
+        let span = (0.12 * WORKING_RATE).round() as i64;
+        let reach = (0.08 * WORKING_RATE).round() as i64;
+        let a = |m: i64| self.w2_at(m).map(f64::abs);
+        let mut largest = 0.0f64;
+        for m in rm - span..=rm + span {
+            largest = largest.max(a(m)?);
+        }
+        if largest == 0.0 {
+            return None;
+        }
+        // The outermost significant maximum on the requested side.
+        let mut maxima = (rm - span + 1..rm + span).filter(|&m| {
+            let (p, c, n) = (a(m - 1), a(m), a(m + 1));
+            matches!((p, c, n), (Some(p), Some(c), Some(n)) if c >= p && c > n && c >= QRS_MAXIMUM * largest)
+        });
+        let edge_of = if after {
+            maxima.next_back()
+        } else {
+            maxima.next()
+        }?;
+        let level = QRS_EDGE * a(edge_of)?;
+        let dir = if after { 1 } else { -1 };
+        (1..=reach)
+            .map(|j| edge_of + dir * j)
+            .find(|&m| a(m).is_some_and(|v| v < level))
+            .map(|m| m as f64 / WORKING_RATE)
     }
 
     /// The signal at working sample `m` (integer), if kept.
@@ -253,9 +319,11 @@ impl WaveDetector {
         for v in due {
             let w = self.wt.push(v);
             self.w4.push_back(w[3]);
+            self.w2.push_back(w[1]);
             self.xs.push_back(v);
             if self.w4.len() > KEEP {
                 self.w4.pop_front();
+                self.w2.pop_front();
                 self.xs.pop_front();
                 self.w4_start += 1;
             }
@@ -268,7 +336,14 @@ impl WaveDetector {
             && now_signal >= b
         {
             self.t_pending = None;
-            if let Some((peak, size)) = self.pair_in(a, b)
+            // The window starts after the QRS's offset (its tail is no T).
+            let r = a - self.s.t_window.0;
+            let a = match self.qrs_edge(r, true) {
+                Some(off) => a.max(off + self.s.t_after_qrs),
+                None => a,
+            };
+            if a < b
+                && let Some((peak, size)) = self.pair_in(a, b)
                 && size >= self.s.t_threshold * self.qrs_size
             {
                 out.push(Wave {
@@ -299,7 +374,11 @@ impl WaveDetector {
                 // P of this beat, not overlapping the previous T window.
                 let t_end = prev_r + self.t_end();
                 let a = (r - self.s.p_window.0).max(t_end);
-                let b = r - self.s.p_window.1;
+                // The window ends before the QRS's onset (its start is no P).
+                let b = match self.qrs_edge(r, false) {
+                    Some(on) => (r - self.s.p_window.1).min(on - self.s.p_before_qrs),
+                    None => r - self.s.p_window.1,
+                };
                 if b > a
                     && let Some(pairs) = self.pairs_in(a, b)
                     && let Some((largest, _)) = largest(pairs.iter().map(|p| (p, p.size)))
@@ -387,7 +466,7 @@ impl Persist for WaveDetector {
         self.qrs.save(w);
         self.resampler.save(w);
         self.wt.save(w);
-        for q in [&self.w4, &self.xs, &self.pr, &self.rr] {
+        for q in [&self.w4, &self.w2, &self.xs, &self.pr, &self.rr] {
             put_deque(w, q);
         }
         w.put_u64(self.w4_start);
@@ -402,6 +481,7 @@ impl Persist for WaveDetector {
         self.resampler.load(r)?;
         self.wt.load(r)?;
         self.w4 = get_deque(r, KEEP, "W_2^4 window")?;
+        self.w2 = get_deque(r, KEEP, "W_2^2 window")?;
         self.xs = get_deque(r, KEEP, "wave signal window")?;
         self.pr = get_deque(r, PR_HISTORY, "PR intervals")?;
         self.rr = get_deque(r, RR_HISTORY, "wave RR intervals")?;
@@ -452,6 +532,79 @@ mod tests {
                 "P at {f}, true {}",
                 b - 0.16
             );
+        }
+    }
+
+    /// The regular train's beats, or with a wide QRS: an S wave of −0.8 mV
+    /// (σ 18 ms) 90 ms after each R, as in a bundle branch block, so that
+    /// the complex lasts to about R + 145 ms.
+    fn train(fs: f64, wide: bool) -> (Vec<f64>, Vec<f64>) {
+        let (mut x, beats) = beat_train(fs, 12.0, 0.83);
+        if wide {
+            for (i, v) in x.iter_mut().enumerate() {
+                let t = i as f64 / fs;
+                for b in &beats {
+                    let d = t - b - 0.09;
+                    *v -= 0.8 * (-d * d / (2.0 * 0.018 * 0.018)).exp();
+                }
+            }
+        }
+        (x, beats)
+    }
+
+    #[test]
+    fn qrs_onset_and_offset_bound_the_complex() {
+        // The Gaussian R of σ 10 ms: |W_2^2| (a smoothed derivative) falls
+        // to 15 % of its outer maxima some 20-40 ms either side of R; the
+        // wide complex's offset follows its S wave.
+        let fs = 500.0;
+        for (wide, off_range) in [(false, (0.015, 0.06)), (true, (0.11, 0.19))] {
+            let (x, beats) = train(fs, wide);
+            let mut d = WaveDetector::new(fs, Settings::default(), WaveSettings::default());
+            let b = beats[8];
+            for v in &x[..((b + 0.6) * fs) as usize] {
+                d.push(*v);
+            }
+            let on = d.qrs_edge(b, false).expect("onset") - b;
+            let off = d.qrs_edge(b, true).expect("offset") - b;
+            assert!((-0.06..=-0.015).contains(&on), "wide {wide}: onset {on}");
+            assert!(
+                (off_range.0..=off_range.1).contains(&off),
+                "wide {wide}: offset {off}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_wide_qrs_tail_is_not_taken_for_its_t_wave() {
+        // Every T found is the train's, 250 ms after its R (within 12 ms),
+        // and one is found for nearly every beat. With the T window at
+        // R + 100 ms whatever the offset (t_after_qrs = −1 s), the S wave's
+        // return to the baseline is taken for the T: the second beat's T at
+        // 2.064 s, 234 ms after its R at 1.83 s, where it is at 2.08 s.
+        let fs = 500.0;
+        let (x, beats) = train(fs, true);
+        let found = waves(fs, &x);
+        // After the first beat: while learning, the detector takes the first
+        // beat's P wave for its QRS (and so its R for a T).
+        let ts: Vec<f64> = found
+            .iter()
+            .filter(|w| w.kind == Kind::T && w.peak > beats[1])
+            .map(|w| w.peak)
+            .collect();
+        assert!(
+            ts.len() + 3 >= beats.len(),
+            "{} T for {} beats",
+            ts.len(),
+            beats.len()
+        );
+        for t in &ts {
+            let b = beats
+                .iter()
+                .copied()
+                .min_by(|a, b| (t - 0.25 - a).abs().total_cmp(&(t - 0.25 - b).abs()))
+                .unwrap();
+            assert!((t - b - 0.25).abs() <= 0.012, "T at {t}, R at {b}");
         }
     }
 
