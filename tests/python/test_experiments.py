@@ -12,12 +12,27 @@ import subprocess
 from conftest import ROOT, TARGET
 
 
-def rms10(tables, case):
+def rows_of(tables, keep):
+    """The cells of every row of the tables.md text `tables` whose first cell
+    `keep` accepts, by that first cell."""
+    rows = {}
     for line in tables.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if cells and cells[0] == case:
-            return float(cells[1])
-    raise AssertionError(f"no row '{case}' in tables.md:\n{tables}")
+        if cells and keep(cells[0]):
+            rows[cells[0]] = cells
+    return rows
+
+
+def table_rows(tables_md, keep):
+    """As rows_of, from the file tables_md."""
+    return rows_of(tables_md.read_text(), keep)
+
+
+def rms10(tables, case):
+    row = rows_of(tables, lambda c: c == case).get(case)
+    if row is None:
+        raise AssertionError(f"no row '{case}' in tables.md:\n{tables}")
+    return float(row[1])
 
 
 def test_quick_rhmpc_cases_keep_the_thesis_order():
@@ -126,11 +141,7 @@ def test_the_safety_path_under_injected_faults():
     res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick",
                           "--only", "safety", "--out", str(out)], capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
-    rows = {}
-    for line in (out / "tables.md").read_text().splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if cells and cells[0].startswith("RHMPC-ECG, safety:"):
-            rows[cells[0]] = cells
+    rows = table_rows(out / "tables.md", lambda c: c.startswith("RHMPC-ECG, safety:"))
     assert len(rows) == 4, rows
 
     def ms(cell):
@@ -176,11 +187,8 @@ def test_the_payload_raises_rhmpc_ecgs_error_less_than_pds():
     res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick",
                           "--only", "rigid-body plant", "--out", str(out)], capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
-    rows = {}
-    for line in (out / "tables.md").read_text().splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if cells and cells[0] in ("PD", "RHMPC-ECG"):
-            rows[cells[0]] = float(cells[2]) / float(cells[1]) - 1.0
+    rows = {k: float(c[2]) / float(c[1]) - 1.0
+            for k, c in table_rows(out / "tables.md", lambda c: c in ("PD", "RHMPC-ECG")).items()}
     assert set(rows) == {"PD", "RHMPC-ECG"}, rows
     assert rows["RHMPC-ECG"] < rows["PD"], rows
     assert rows["PD"] > 0.05, rows

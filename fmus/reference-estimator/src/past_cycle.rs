@@ -130,15 +130,20 @@ mod tests {
         }
     }
 
-    #[test]
-    fn an_offset_is_corrected_fully_at_first_and_not_at_the_horizon() {
-        // A periodic signal that jumped by 1 since the last cycle: output m
-        // carries f[m] of the jump.
-        let n = 800;
+    /// A constant signal that jumped by 1 since the last cycle (N = 800).
+    fn jumped() -> (History, usize) {
         let mut y = History::new(1300);
         for i in 0..2000 {
             y.push(if i >= 1500 { 1.0 } else { 0.0 });
         }
+        (y, 800)
+    }
+
+    #[test]
+    fn an_offset_is_corrected_fully_at_first_and_not_at_the_horizon() {
+        // A periodic signal that jumped by 1 since the last cycle: output m
+        // carries f[m] of the jump.
+        let (y, n) = jumped();
         let f = correction_weights(50, 6.0);
         let mut out = vec![0.0; 51];
         predict(&y, n, 0, &f, 0.0, &mut out);
@@ -151,11 +156,7 @@ mod tests {
     fn the_drift_is_carried_over_the_horizon_and_the_rest_fades() {
         // The jump of the test above, 1, of which δ = 0.25 is drift: output m
         // carries 0.25 + f[m] · 0.75, all of it at m = 0 and 0.25 at T.
-        let n = 800;
-        let mut y = History::new(1300);
-        for i in 0..2000 {
-            y.push(if i >= 1500 { 1.0 } else { 0.0 });
-        }
+        let (y, n) = jumped();
         let f = correction_weights(50, 6.0);
         let mut out = vec![0.0; 51];
         predict(&y, n, 0, &f, 0.25, &mut out);

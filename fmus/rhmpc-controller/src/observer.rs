@@ -29,6 +29,19 @@ use crate::placement::observer_gain;
 
 use crate::state_space::Discrete;
 
+/// The model augmented with a constant input disturbance: [Φ Γ; 0 1] and
+/// [H 0].
+fn augmented(m: &Discrete) -> (DMatrix<f64>, RowDVector<f64>) {
+    let n = m.phi.nrows();
+    let mut phi = DMatrix::zeros(n + 1, n + 1);
+    phi.view_mut((0, 0), (n, n)).copy_from(&m.phi);
+    phi.view_mut((0, n), (n, 1)).copy_from(&m.gamma);
+    phi[(n, n)] = 1.0;
+    let mut h = RowDVector::zeros(n + 1);
+    h.columns_mut(0, n).copy_from(&m.c);
+    (phi, h)
+}
+
 /// A prediction observer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Observer {
@@ -64,13 +77,7 @@ impl Observer {
         disturbance_pole: f64,
     ) -> Result<Observer, String> {
         let n = m.phi.nrows();
-        // [Φ Γ; 0 1] and [H 0].
-        let mut phi = DMatrix::zeros(n + 1, n + 1);
-        phi.view_mut((0, 0), (n, n)).copy_from(&m.phi);
-        phi.view_mut((0, n), (n, 1)).copy_from(&m.gamma);
-        phi[(n, n)] = 1.0;
-        let mut h = RowDVector::zeros(n + 1);
-        h.columns_mut(0, n).copy_from(&m.c);
+        let (phi, h) = augmented(m);
         let mut all = poles.to_vec();
         all.push(disturbance_pole);
         let gain = observer_gain(&phi, &h, &all)?;
@@ -138,15 +145,10 @@ mod tests {
         let mut plain = Observer::new(&m, &poles).unwrap();
         // The augmented error dynamics have exactly the requested poles.
         let n = m.phi.nrows();
-        let mut a = DMatrix::zeros(n + 1, n + 1);
-        a.view_mut((0, 0), (n, n)).copy_from(&m.phi);
-        a.view_mut((0, n), (n, 1)).copy_from(&m.gamma);
-        a[(n, n)] = 1.0;
+        let (a, hc) = augmented(&m);
         let mut l = DVector::zeros(n + 1);
         l.rows_mut(0, n).copy_from(&aug.gain);
         l[n] = aug.disturbance_gain;
-        let mut hc = RowDVector::zeros(n + 1);
-        hc.columns_mut(0, n).copy_from(&m.c);
         let err = &a - &l * &hc;
         let mut ev: Vec<f64> = err.complex_eigenvalues().iter().map(|z| z.re).collect();
         ev.sort_by(f64::total_cmp);
