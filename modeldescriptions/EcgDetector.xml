@@ -176,6 +176,12 @@
     <ScalarVariable name="noiseGain" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="In noise the QRS threshold's fraction rises by this times the noise ratio (noise over signal peak level) above 0.07. Off by default: on synthesised muscle and electrode noise at 12 and 6 dB added to MIT-BIH 101, 106, 112, 115 and 122, 1 halves the false detections at 6 dB but misses more beats, and on MIT-BIH DS1 it costs beats in records with real noise (5-fold held-out DER 0.33 % at 0, 0.34 % searched over 0, 0.5 and 1)">
       <Real unit="1" start="0" min="0" max="10"/>
     </ScalarVariable>
+    <ScalarVariable name="ecg2" valueReference="26" causality="input" variability="continuous" description="A second ECG lead (mV), read only with leads = 2: its own QRS detector runs beside the first lead's, and the beats come from the second lead while the first lead's signal quality is at least 0.4 below its own or the first lead has decided no QRS for 1.66 mean R-R intervals (a beat within 0.1 s of a reported one is the same beat); T and P stay the first lead's">
+      <Real unit="mV" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leads" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="ECG leads the detector reads: 1 (ecg) or 2 (ecg and ecg2)">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

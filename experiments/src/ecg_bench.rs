@@ -87,6 +87,8 @@ pub struct BenchOptions {
     /// The input channel (index or description); default `0`, with
     /// `waves` `ii`.
     pub channel: Option<String>,
+    /// A second lead's channel (the detector's `ecg2`, with `leads` = 2).
+    pub channel2: Option<String>,
     /// The annotation file's extension; default `atr`, with `waves` the channel.
     pub annotator: Option<String>,
     /// Parallel records.
@@ -267,6 +269,18 @@ fn detect(
         variable: "ecg".into(),
         value: format!("{}#{},hold", hea.display(), o.channel()),
     });
+    if let Some(ch2) = &o.channel2 {
+        opts.sets.push(Assignment {
+            component: COMPONENT.into(),
+            variable: "leads".into(),
+            value: "2".into(),
+        });
+        opts.inputs.push(Assignment {
+            component: COMPONENT.into(),
+            variable: "ecg2".into(),
+            value: format!("{}#{ch2},hold", hea.display()),
+        });
+    }
     let kinds = if o.waves { &WAVES[..] } else { &WAVES[..1] };
     let mut record_vars = Vec::new();
     for w in kinds {

@@ -85,29 +85,39 @@ struct Loaded {
     name: String,
     fs: f64,
     samples: Vec<f64>,
+    /// The second lead's, with `--channel2`.
+    second: Option<Vec<f64>>,
 }
 
 fn load(o: &BenchOptions, record: &str) -> Result<Loaded, MasterError> {
     let hea = o.db.join(format!("{record}.hea"));
     let rec = armc_wfdb::Record::read(&hea).map_err(|e| MasterError::system(e.to_string()))?;
-    let ch = o.channel();
-    let signal = rec
-        .signal(&ch)
-        .map_err(|e| MasterError::system(format!("record {record}: {e}")))?;
+    let read = |ch: &str| -> Result<Vec<f64>, MasterError> {
+        let signal = rec
+            .signal(ch)
+            .map_err(|e| MasterError::system(format!("record {record}: {e}")))?;
+        Ok(rec.physical(signal))
+    };
     Ok(Loaded {
         name: record.to_owned(),
         fs: rec.header.fs,
-        samples: rec.physical(signal),
+        samples: read(&o.channel())?,
+        second: o.channel2.as_deref().map(read).transpose()?,
     })
 }
 
 /// The detector over a record: detections per wave type, in samples.
 fn detect(r: &Loaded, s: DetectorSettings) -> [Vec<Detection>; 3] {
+    let s = DetectorSettings {
+        two_leads: r.second.is_some(),
+        ..s
+    };
     let mut d = EcgDetector::new(r.fs, s);
     let mut found: [Vec<Detection>; 3] = Default::default();
     let sample = |t: f64| (t * r.fs).round().max(0.0) as u64;
-    for x in &r.samples {
-        for w in d.push(*x) {
+    for (i, x) in r.samples.iter().enumerate() {
+        let x2 = r.second.as_ref().map_or(0.0, |v| v[i]);
+        for w in d.push_two(*x, x2) {
             let k = match w.kind {
                 Kind::Qrs => 0,
                 Kind::T => 1,

@@ -79,6 +79,9 @@ struct EcgBenchArgs {
     /// Annotation file extension (default atr, with --waves the channel)
     #[arg(long)]
     annotator: Option<String>,
+    /// A second lead: this channel into the detector's ecg2, with leads = 2
+    #[arg(long)]
+    channel2: Option<String>,
     /// Records run in parallel
     #[arg(long, default_value_t = 2)]
     jobs: usize,
@@ -103,6 +106,7 @@ fn ecg_bench(a: EcgBenchArgs) -> Result<(), String> {
         out: a.out.clone(),
         waves: a.waves,
         channel: a.channel,
+        channel2: a.channel2,
         annotator: a.annotator,
         jobs: a.jobs,
         detections: a.detections,

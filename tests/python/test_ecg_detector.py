@@ -44,8 +44,9 @@ def vr(md, name):
     return next(v.valueReference for v in md.modelVariables if v.name == name)
 
 
-def run_fmpy(x, fs):
-    """The FMU on samples x at rate fs, one sample per step: (peak, decision) samples."""
+def run_fmpy(x, fs, x2=None):
+    """The FMU on samples x at rate fs, one sample per step: (peak, decision)
+    samples; with x2, the second lead too (leads = 2)."""
     path = str(fmu_path("EcgDetector"))
     md = read_model_description(path)
     d = extract(path)
@@ -54,14 +55,19 @@ def run_fmpy(x, fs):
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.setReal([vr(md, "sampleRate")], [fs])
+    if x2 is not None:
+        s.setInteger([vr(md, "leads")], [2])
     s.enterInitializationMode()
     s.exitInitializationMode()
     ecg, count = vr(md, "ecg"), vr(md, "qrsCount")
     times = [vr(md, "rPeakTime"), vr(md, "rDecisionTime")]
     found, last = [], 0
     h = 1.0 / fs
+    ecg2 = vr(md, "ecg2")
     for n, v in enumerate(x):
         s.setReal([ecg], [float(v)])
+        if x2 is not None:
+            s.setReal([ecg2], [float(x2[n])])
         s.doStep(currentCommunicationPoint=n * h, communicationStepSize=h)
         c = s.getInteger([count])[0]
         if c != last:
@@ -103,6 +109,31 @@ def test_mitdb_119_through_fmpy(tmp_path):
                    check=True, capture_output=True)
     bench = [tuple(map(int, line.split())) for line in (out / "119.txt").read_text().splitlines()]
     assert [b for b in bench if b[1] < n] == found
+
+
+def test_a_lost_first_lead_is_covered_by_the_second():
+    """119's first lead lost (flat from 20 s to the end of the first minute),
+    its second lead (channel 1) connected to ecg2 with leads = 2: against the
+    record's reference beats of that stretch (119.atr), one lead finds none of
+    them, two find at least 95 % within 150 ms."""
+    hea = DATA / "mitdb-ds1" / "119.hea"
+    if not hea.is_file():
+        pytest.skip(f"no test data at {DATA} (set ARMC_DATA_DIR)")
+    fs, n = 360.0, 60 * 360
+    raw = (read_212(hea.with_suffix(".dat"), n) - 1024) / 200.0
+    x, x2 = raw[:, 0].copy(), raw[:, 1]
+    lost = (int(20 * fs), n)
+    x[lost[0]:] = 0.0
+    beats = np.array([t for t, c in read_atr(hea.with_suffix(".atr")) if c in BEAT_CODES])
+    beats = beats[(beats >= lost[0] + 2 * fs) & (beats < n - 0.4 * fs)]
+
+    def found_share(found):
+        peaks = np.array([p for p, _ in found])
+        return np.mean(np.min(np.abs(peaks[:, None] - beats[None, :]), axis=0) <= 54)
+
+    one = [f for f in run_fmpy(x, fs) if f[0] >= lost[0] + 2 * fs]
+    assert one == [], one[:5]
+    assert found_share(run_fmpy(x, fs, x2)) >= 0.95
 
 
 def test_a_sample_rate_out_of_range_is_refused_with_a_reason(capsys):

@@ -224,6 +224,7 @@ fn options(db: &Path, records: &[&str], out: &Path) -> BenchOptions {
         out: out.to_owned(),
         waves: false,
         channel: None,
+        channel2: None,
         annotator: None,
         jobs: 2,
         detections: None,

@@ -4,7 +4,8 @@
 
 use crate::cycle::{Cycle, CycleSettings, CycleState};
 use crate::period::{WavePeriod, heart_period};
-use crate::qrs::{NOISE_CEILING, NOISE_FLOOR, Settings};
+use crate::qrs::{Settings, quality};
+use crate::second_lead::SecondLead;
 use crate::state::{Persist, get_opt, put_opt};
 use crate::waves::{Kind, Wave, WaveDetector, WaveSettings};
 use armc_fmi2::{StateError, StateReader, StateWriter};
@@ -20,6 +21,8 @@ pub struct DetectorSettings {
     pub cycle: CycleSettings,
     /// Period estimates outside these bounds (s) are discarded (section 4.4).
     pub period_bounds: PeriodBounds,
+    /// A second lead fills in beats ([`crate::second_lead`]).
+    pub two_leads: bool,
 }
 
 /// Bounds of a plausible heart period (s).
@@ -105,6 +108,7 @@ pub struct EcgDetector {
     status: [WaveStatus; 3],
     fs: f64,
     n: u64,
+    second: Option<SecondLead>,
 }
 
 fn index(kind: Kind) -> usize {
@@ -125,6 +129,7 @@ impl EcgDetector {
             status: Default::default(),
             fs,
             n: 0,
+            second: s.two_leads.then(|| SecondLead::new(fs, s.qrs)),
         }
     }
 
@@ -144,9 +149,15 @@ impl EcgDetector {
     }
 
     /// The signal quality in [0, 1]: 1 up to a noise ratio of
-    /// [`NOISE_FLOOR`], falling linearly to 0 at [`NOISE_CEILING`].
+    /// [`crate::qrs::NOISE_FLOOR`], falling linearly to 0 at
+    /// [`crate::qrs::NOISE_CEILING`].
     pub fn quality(&self) -> f64 {
-        ((NOISE_CEILING - self.noise_ratio()) / (NOISE_CEILING - NOISE_FLOOR)).clamp(0.0, 1.0)
+        quality(self.noise_ratio())
+    }
+
+    /// The second lead, where there is one.
+    pub fn second_lead(&self) -> Option<&SecondLead> {
+        self.second.as_ref()
     }
 
     /// The confidence the FMU reports: the cycle model's times the quality,
@@ -156,10 +167,28 @@ impl EcgDetector {
     }
 
     /// Pushes the next input sample (mV); returns the waves decided at it.
+    /// With two leads the second is taken as 0 (use [`EcgDetector::push_two`]).
     pub fn push(&mut self, x: f64) -> Vec<Wave> {
+        self.push_two(x, 0.0)
+    }
+
+    /// Pushes the next sample of each lead (mV; `x2` is ignored with one
+    /// lead); returns the waves decided at it.
+    pub fn push_two(&mut self, x: f64, x2: f64) -> Vec<Wave> {
         let now = self.n as f64 / self.fs;
         self.n += 1;
-        let found = self.waves.push(x);
+        let mut found = self.waves.push(x);
+        let q1 = self.quality();
+        if let Some(second) = &mut self.second {
+            found.retain(|w| w.kind != Kind::Qrs || second.first_lead(w.peak, w.decided, q1));
+            if let Some(q) = second.push(x2, q1) {
+                found.push(Wave {
+                    kind: Kind::Qrs,
+                    peak: q.peak,
+                    decided: q.decided,
+                });
+            }
+        }
         let bounds = (self.s.period_bounds.min, self.s.period_bounds.max);
         for w in &found {
             let st = &mut self.status[index(w.kind)];
@@ -199,6 +228,9 @@ impl EcgDetector {
 impl Persist for EcgDetector {
     fn save(&self, w: &mut StateWriter) {
         self.waves.save(w);
+        if let Some(s) = &self.second {
+            s.save(w);
+        }
         self.cycle.save(w);
         w.put_u64(self.n);
         for st in &self.status {
@@ -210,6 +242,9 @@ impl Persist for EcgDetector {
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
         self.waves.load(r)?;
+        if let Some(s) = &mut self.second {
+            s.load(r)?;
+        }
         self.cycle.load(r)?;
         self.n = r.u64("input samples")?;
         for (st, kind) in self.status.iter_mut().zip([Kind::Qrs, Kind::T, Kind::P]) {
@@ -228,6 +263,7 @@ impl Persist for EcgDetector {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::qrs::{NOISE_CEILING, NOISE_FLOOR};
 
     /// The test train of [`crate::test_signal`] at RR = 0.83 s (72 bpm),
     /// 360 Hz. The synthetic ECG of HeartMotion is tested in

@@ -64,6 +64,7 @@ fn settings(v: &Values) -> Result<DetectorSettings, String> {
             min: v[vr::PERIODMIN],
             max: v[vr::PERIODMAX],
         },
+        two_leads: v[vr::LEADS] == 2,
     };
     if s.period_bounds.min >= s.period_bounds.max {
         return Err(format!(
@@ -79,7 +80,7 @@ fn or_unknown(x: Option<f64>) -> f64 {
 }
 
 impl Model for EcgDetectorFmu {
-    const STATE_VERSION: u32 = 2;
+    const STATE_VERSION: u32 = 3;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION
@@ -123,11 +124,11 @@ impl Model for EcgDetectorFmu {
             .as_mut()
             .ok_or_else(|| StepError::Failed("the detector was never initialised".into()))?;
         // The layer refuses non-finite values when they are set.
-        let x = v[vr::ECG];
+        let (x, x2) = (v[vr::ECG], v[vr::ECG2]);
         let n = samples_in_step(t, h, self.start_time, d.fs(), d.samples())?;
         self.pulses = [false; 3];
         for _ in 0..n {
-            for w in d.push(x) {
+            for w in d.push_two(x, x2) {
                 let i = KINDS.iter().position(|k| *k == w.kind).unwrap_or(0);
                 self.pulses[i] = true;
             }

@@ -33,6 +33,7 @@ pub mod fmu;
 pub mod period;
 pub mod qrs;
 pub mod resample;
+pub mod second_lead;
 pub mod state;
 pub mod test_signal;
 pub mod wavelet;

@@ -77,6 +77,12 @@ pub const NOISE_FLOOR: f64 = 0.07;
 /// reaches 0.1-0.3, electrode motion 0.2-0.5).
 pub const NOISE_CEILING: f64 = 0.3;
 
+/// The signal quality in [0, 1] of a noise ratio: 1 up to [`NOISE_FLOOR`],
+/// falling linearly to 0 at [`NOISE_CEILING`].
+pub fn quality(noise_ratio: f64) -> f64 {
+    ((NOISE_CEILING - noise_ratio) / (NOISE_CEILING - NOISE_FLOOR)).clamp(0.0, 1.0)
+}
+
 /// A peak in the T window is nevertheless a QRS (an early ventricular or
 /// aberrant beat, record 203) if it comes at least EARLY_BEAT.0 mean RR after
 /// the last QRS, with at least EARLY_BEAT.1 of its slope and EARLY_BEAT.2
