@@ -182,6 +182,9 @@
     <ScalarVariable name="leads" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="ECG leads the detector reads: 1 (ecg) or 2 (ecg and ecg2)">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
+    <ScalarVariable name="noiseTReach" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="In noise the T window (where a peak flatter than the last QRS is taken for a T wave) reaches further into the R-R interval: at zero signal quality to this fraction of the mean RR, at full quality the fixed window (0: off)">
+      <Real unit="1" start="0.9" min="0" max="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

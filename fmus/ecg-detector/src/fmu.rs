@@ -47,6 +47,7 @@ fn settings(v: &Values) -> Result<DetectorSettings, String> {
             refractory: v[vr::REFRACTORYPERIOD],
             learning: v[vr::LEARNINGTIME],
             noise_gain: v[vr::NOISEGAIN],
+            noise_t_reach: v[vr::NOISETREACH],
             ..Settings::default()
         },
         waves: WaveSettings {

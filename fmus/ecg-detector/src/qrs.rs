@@ -68,6 +68,13 @@ pub struct Settings {
     /// default: it trades missed beats for false ones (see the FMU's
     /// `noiseGain`).
     pub noise_gain: f64,
+    /// In noise the T window, where a peak flatter than the last QRS is a T
+    /// wave, reaches further into the R-R interval: at zero signal quality
+    /// ([`quality`]) to this fraction of the mean RR (0: it stays
+    /// [`Settings::t_window`]). A noise peak between beats passes the
+    /// threshold more often than a real beat comes early, and an early beat
+    /// is steep.
+    pub noise_t_reach: f64,
 }
 
 /// Noise ratios up to this are clean ECG (MIT-BIH DS1's clean stretches stay
@@ -123,6 +130,7 @@ impl Default for Settings {
             doubt: 0.7,
             displace: 1.1,
             noise_gain: 0.0,
+            noise_t_reach: 0.9,
         }
     }
 }
@@ -332,7 +340,15 @@ impl QrsDetector {
             && match self.last_qrs {
                 Some((t_last, s_last)) => {
                     let dt = r_time - t_last;
-                    let t_wave = dt < self.s.t_window && slope < self.s.t_ratio * s_last;
+                    let t_window = match self.rr_mean {
+                        Some(rr) if self.s.noise_t_reach > 0.0 => {
+                            let reach = self.s.noise_t_reach * rr;
+                            let q = quality(self.noise_ratio());
+                            self.s.t_window.max(reach - q * (reach - self.s.t_window))
+                        }
+                        _ => self.s.t_window,
+                    };
+                    let t_wave = dt < t_window && slope < self.s.t_ratio * s_last;
                     let early_beat = self.rr_mean.is_some_and(|rr| dt >= EARLY_BEAT.0 * rr)
                         && slope >= EARLY_BEAT.1 * s_last
                         && peak >= EARLY_BEAT.2 * thr;
