@@ -619,4 +619,65 @@ mod tests {
             assert!(normal >= beats.len() - 2, "{found:?}");
         }
     }
+
+    /// The regular test train in seeded noise from 5 s on, white noise
+    /// low-passed at about 30 Hz (muscle-like) of `level` mV RMS: (false,
+    /// missed) detections after 6 s, with the T window's noise reach `reach`.
+    fn in_noise(reach: f64, level: f64) -> (usize, usize) {
+        let fs = 360.0;
+        let (x, beats) = crate::test_signal::beat_train(fs, 60.0, 0.83);
+        let mut rng = armc_fmi2::rng::Rng::new(11);
+        let a = (-2.0 * std::f64::consts::PI * 30.0 / fs).exp();
+        let mut lp = 0.0;
+        let scale = level * ((1.0 + a) / (1.0 - a)).sqrt();
+        let noisy: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                lp = a * lp + (1.0 - a) * rng.normal();
+                v + if i as f64 / fs >= 5.0 {
+                    scale * lp
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let s = Settings {
+            noise_t_reach: reach,
+            ..Settings::default()
+        };
+        let mut d = QrsDetector::new(fs, s);
+        let found: Vec<f64> = noisy
+            .iter()
+            .filter_map(|v| d.push(*v))
+            .map(|q| q.peak)
+            .collect();
+        let near = |t: f64, set: &[f64]| set.iter().any(|b| (b - t).abs() <= 0.15);
+        let after = |t: &&f64| **t >= 6.0 && **t <= 59.0;
+        let false_ = found
+            .iter()
+            .filter(after)
+            .filter(|f| !near(**f, &beats))
+            .count();
+        let missed = beats
+            .iter()
+            .filter(after)
+            .filter(|b| !near(**b, &found))
+            .count();
+        (false_, missed)
+    }
+
+    #[test]
+    fn in_noise_the_t_window_reaching_further_takes_fewer_noise_peaks() {
+        // Flatter than the last QRS and between beats, a peak in noise is
+        // taken for a T wave up to 0.9 RR: fewer false beats, none missed
+        // more (the train's beats come at 1 RR and are steep). Measured at
+        // 0.3 mV: 25 false, 3 missed without; 22 and 3 with.
+        let level = 0.3;
+        let (f0, m0) = in_noise(0.0, level);
+        let (f9, m9) = in_noise(0.9, level);
+        assert!(f0 > 0, "no false beats to remove at this level: {f0}");
+        assert!(f9 < f0, "false beats {f0} without, {f9} with the reach");
+        assert!(m9 <= m0 + 1, "missed {m0} without, {m9} with the reach");
+    }
 }
