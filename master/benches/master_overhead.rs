@@ -1,8 +1,10 @@
 //! The master's own cost per component step, against the same FMI calls made
 //! directly in a hand-written loop, on tests/systems/six_chain.ssd: six
 //! trivial test blocks at 2 kHz for 56 s (112,000 steps), the size of the ARMC
-//! loop. Each case runs three times; the fastest counts; each is timed from
-//! loading the FMUs to the last step. Run with `build-scripts/bench` (needs
+//! loop. The four cases run in turn, seven rounds (a virtual machine's noise
+//! comes in bursts that would otherwise fall on one case); each case's fastest
+//! round counts. Each is timed from loading the FMUs to freeing them and
+//! deleting their unpacked files. Run with `build-scripts/bench` (needs
 //! dist/test-fmus).
 
 use std::path::PathBuf;
@@ -20,31 +22,31 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-fn best(f: impl Fn() -> Duration) -> Duration {
-    (0..3).map(|_| f()).min().unwrap()
-}
+const ROUNDS: usize = 7;
 
 /// The master's FMI calls per step, written out by hand: each gain's input set
-/// and its feedthrough output read, every block stepped and its output read.
+/// and its feedthrough output read, every block stepped, and the outputs
+/// without feedthrough (the sine's, the integrator's) read after the step.
 fn direct() -> Duration {
     // Timed from the import, as the master's run is timed from loading the
-    // system: both unpack, instantiate and initialise the six blocks.
+    // system: both unpack, instantiate (logging on, as the master does) and
+    // initialise the six blocks.
     let start = Instant::now();
     let dir = root().join("dist/test-fmus");
     let imp = |m: &str| -> fmi::fmi2::import::Fmi2Import {
         fmi::import::from_path(dir.join(format!("{m}.fmu"))).unwrap()
     };
     let (sine, gain, int) = (imp("TestSine"), imp("TestGain"), imp("TestIntegrator"));
-    let mut insts: Vec<InstanceCS> = vec![sine.instantiate_cs("d-sine", false, false).unwrap()];
+    let mut insts: Vec<InstanceCS> = vec![sine.instantiate_cs("d-sine", false, true).unwrap()];
     for i in 0..4 {
         insts.push(
-            gain.instantiate_cs(&format!("d-g{i}"), false, false)
+            gain.instantiate_cs(&format!("d-g{i}"), false, true)
                 .unwrap(),
         );
     }
-    insts.push(int.instantiate_cs("d-int", false, false).unwrap());
+    insts.push(int.instantiate_cs("d-int", false, true).unwrap());
     for i in insts.iter_mut() {
-        i.setup_experiment(None, 0.0, None).unwrap();
+        i.setup_experiment(None, 0.0, Some(56.0)).unwrap();
         Common::enter_initialization_mode(i).unwrap();
         Common::exit_initialization_mode(i).unwrap();
     }
@@ -62,12 +64,20 @@ fn direct() -> Duration {
         }
         for (c, i) in insts.iter_mut().enumerate() {
             i.do_step(t, H, true).unwrap();
-            let mut v = [0.0];
-            i.get_real(&[if c == 0 { 0 } else { 1 }], &mut v).unwrap();
-            y[c] = v[0];
+            // The gains' outputs are refreshed at the next point (feedthrough),
+            // so the master reads only the sine's and the integrator's here.
+            if c == 0 || c == COMPONENTS - 1 {
+                let mut v = [0.0];
+                i.get_real(&[if c == 0 { 0 } else { 1 }], &mut v).unwrap();
+                y[c] = v[0];
+            }
         }
     }
     std::hint::black_box(y);
+    // Freed and unpacked directories deleted inside the time, as the
+    // master's run frees its instances and imports.
+    drop(insts);
+    drop((sine, gain, int));
     start.elapsed()
 }
 
@@ -95,10 +105,19 @@ fn main() {
         return;
     }
     let per = |d: Duration| d.as_nanos() as f64 / (STEPS * COMPONENTS) as f64;
-    let d = best(direct);
-    let m0 = best(|| master(None));
-    let m1 = best(|| master(Some(Format::Csv)));
-    let m2 = best(|| master(Some(Format::Parquet)));
+    let mut best = [Duration::MAX; 4];
+    for _ in 0..ROUNDS {
+        let round = [
+            direct(),
+            master(None),
+            master(Some(Format::Csv)),
+            master(Some(Format::Parquet)),
+        ];
+        for (b, r) in best.iter_mut().zip(round) {
+            *b = (*b).min(r);
+        }
+    }
+    let [d, m0, m1, m2] = best;
     println!("six_chain: {STEPS} steps x {COMPONENTS} components at 2 kHz, 56 s simulated");
     println!(
         "direct FMI loop:          {:8.1} ns per component step ({:.3} s)",

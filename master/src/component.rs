@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 use armc_fmi2_xml::{ModelDescription, ScalarVariable, VarType};
 use fmi::fmi2::Fmi2Error;
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{Common, InstanceCS};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 
 use crate::error::MasterError;
@@ -133,12 +133,20 @@ impl Component {
     }
 
     /// Runs one FMI call; a failure names the component, `call` and `t`.
+    #[inline(always)]
     pub fn call<T>(
         &mut self,
         call: &'static str,
         t: f64,
         f: impl FnOnce(&mut InstanceCS) -> Result<T, Fmi2Error>,
     ) -> Result<T, MasterError> {
+        if self.watch.is_none() && self.profile.is_none() {
+            // The stepping loop's path: the call and its status, nothing else.
+            return match f(&mut self.inst) {
+                Ok(v) => Ok(v),
+                Err(e) => Err(self.failed(call, t, e)),
+            };
+        }
         if let Some((w, i)) = &self.watch {
             w.enter(*i, call, t);
         }
@@ -151,24 +159,29 @@ impl Component {
         if let Some((w, _)) = &self.watch {
             w.leave();
         }
-        r.map_err(|e| {
-            let said = fmu_log::take(&self.instance_name);
-            let status = match e {
-                Fmi2Error::Discard => {
-                    "returned fmi2Discard (this master takes fixed steps and cannot retry one)"
-                        .to_owned()
-                }
-                Fmi2Error::Error => "returned fmi2Error".to_owned(),
-                Fmi2Error::Fatal => {
-                    self.fatal = true;
-                    "returned fmi2Fatal (FMI 2.0 allows no further call to any instance of \
-                     this FMU: they are abandoned, not freed)"
-                        .to_owned()
-                }
-                other => format!("returned {other}"),
-            };
-            MasterError::fmi(&self.name, call, t, with_log(&status, &said))
-        })
+        r.map_err(|e| self.failed(call, t, e))
+    }
+
+    /// The error of a failed `call` at `t`, with what the FMU logged.
+    #[cold]
+    #[inline(never)]
+    fn failed(&mut self, call: &'static str, t: f64, e: Fmi2Error) -> MasterError {
+        let said = fmu_log::take(&self.instance_name);
+        let status = match e {
+            Fmi2Error::Discard => {
+                "returned fmi2Discard (this master takes fixed steps and cannot retry one)"
+                    .to_owned()
+            }
+            Fmi2Error::Error => "returned fmi2Error".to_owned(),
+            Fmi2Error::Fatal => {
+                self.fatal = true;
+                "returned fmi2Fatal (FMI 2.0 allows no further call to any instance of \
+                 this FMU: they are abandoned, not freed)"
+                    .to_owned()
+            }
+            other => format!("returned {other}"),
+        };
+        MasterError::fmi(&self.name, call, t, with_log(&status, &said))
     }
 
     /// The variable `name`, or an error listing what there is.
@@ -230,6 +243,43 @@ impl Component {
         }
     }
 
+    /// Sets Real inputs (the stepping loop's most frequent call). Unwatched
+    /// and unprofiled, the FMU is called with no closure in between.
+    #[inline(always)]
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64], t: f64) -> Result<(), MasterError> {
+        if self.watch.is_some() || self.profile.is_some() {
+            return self.call("fmi2SetReal", t, |i| i.set_real(vrs, values).map(drop));
+        }
+        match self.inst.set_real(vrs, values) {
+            Ok(_) => Ok(()),
+            Err(e) => Err(self.failed("fmi2SetReal", t, e)),
+        }
+    }
+
+    /// Gets Real outputs into `out` (same length as `vrs`).
+    #[inline(always)]
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), MasterError> {
+        if self.watch.is_some() || self.profile.is_some() {
+            return self.call("fmi2GetReal", t, |i| i.get_real(vrs, out).map(drop));
+        }
+        match self.inst.get_real(vrs, out) {
+            Ok(_) => Ok(()),
+            Err(e) => Err(self.failed("fmi2GetReal", t, e)),
+        }
+    }
+
+    /// Steps from `t` by `h`.
+    #[inline(always)]
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), MasterError> {
+        if self.watch.is_some() || self.profile.is_some() {
+            return self.call("fmi2DoStep", t, |i| i.do_step(t, h, true).map(drop));
+        }
+        match self.inst.do_step(t, h, true) {
+            Ok(_) => Ok(()),
+            Err(e) => Err(self.failed("fmi2DoStep", t, e)),
+        }
+    }
+
     /// Sets values of one type, converting from the master's f64 signals.
     pub fn set_values(
         &mut self,
@@ -239,7 +289,7 @@ impl Component {
         t: f64,
     ) -> Result<(), MasterError> {
         match ty {
-            VarType::Real => self.call("fmi2SetReal", t, |i| i.set_real(vrs, values).map(drop)),
+            VarType::Real => self.set_reals(vrs, values, t),
             VarType::Integer | VarType::Boolean => {
                 let mut v = std::mem::take(&mut self.ints);
                 v.clear();
@@ -269,7 +319,7 @@ impl Component {
         t: f64,
     ) -> Result<(), MasterError> {
         match ty {
-            VarType::Real => self.call("fmi2GetReal", t, |i| i.get_real(vrs, out).map(drop)),
+            VarType::Real => self.get_reals(vrs, out, t),
             VarType::Integer | VarType::Boolean => {
                 let mut v = std::mem::take(&mut self.ints);
                 v.clear();

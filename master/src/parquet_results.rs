@@ -1,6 +1,6 @@
 //! `results.parquet`: the recorded signals as Parquet, one required float64
 //! column per signal (`time` first, then `component.variable`), in row groups
-//! of [`ROW_GROUP`] rows written as they fill; the footer, which makes the
+//! of [`row_group`] rows written as they fill; the footer, which makes the
 //! file readable, is written when the recording ends (a failed run's too).
 
 use std::fs::File;
@@ -16,8 +16,16 @@ use parquet::file::reader::{FileReader, SerializedFileReader};
 use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::types::Type;
 
-/// Rows per row group.
-pub const ROW_GROUP: usize = 65_536;
+/// Values buffered per row group (8 MiB).
+const ROW_GROUP_VALUES: usize = 1 << 20;
+
+/// Rows per row group for `width` columns: 16,384 at most, so that the last
+/// group, encoded after the last step, keeps the run's tail short; fewer for
+/// wide files, so that a group holds at most [`ROW_GROUP_VALUES`] values
+/// (but never under 1,024 rows).
+pub fn row_group(width: usize) -> usize {
+    (ROW_GROUP_VALUES / width.max(1)).clamp(1024, 16_384)
+}
 
 /// Writes rows of `1 + names` values into a Parquet file.
 pub struct ParquetSink {
@@ -55,7 +63,7 @@ impl ParquetSink {
                 .map_err(err)?;
         Ok(ParquetSink {
             writer: Some(writer),
-            columns: vec![Vec::with_capacity(ROW_GROUP); names.len() + 1],
+            columns: vec![Vec::with_capacity(row_group(names.len() + 1)); names.len() + 1],
         })
     }
 
@@ -67,7 +75,7 @@ impl ParquetSink {
         for (c, v) in self.columns.iter_mut().zip(row) {
             c.push(*v);
         }
-        if self.columns[0].len() >= ROW_GROUP {
+        if self.columns[0].len() >= row_group(self.columns.len()) {
             self.write_group()?;
         }
         Ok(())
@@ -157,7 +165,8 @@ mod tests {
         let p = dir.path().join("r.parquet");
         let names = vec!["a.y".to_string(), "b.x".to_string()];
         let mut s = ParquetSink::create(File::create(&p).unwrap(), &names).unwrap();
-        let n = ROW_GROUP * 2 + 17;
+        let group = row_group(3);
+        let n = group * 2 + 17;
         let row = |k: usize| {
             let t = k as f64 * 0.5e-3;
             [t, (t * 7.0).sin(), -1.0 / (k as f64 + 1.0)]
@@ -169,7 +178,7 @@ mod tests {
         assert!(s.push_row(&row(0)).is_err());
         let (h, cols) = read_all(&p).unwrap();
         assert_eq!(h, ["time", "a.y", "b.x"]);
-        for k in [0, 1, ROW_GROUP - 1, ROW_GROUP, n - 1] {
+        for k in [0, 1, group - 1, group, n - 1] {
             for (c, v) in cols.iter().zip(row(k)) {
                 assert_eq!(c[k].to_bits(), v.to_bits(), "row {k}");
             }

@@ -121,7 +121,10 @@ pub struct Plan {
     pub init_ops: Vec<Op>,
     /// Each communication point, before the steps.
     pub step_ops: Vec<Op>,
-    /// Per component: its outputs batched by type (to read after a step).
+    /// Per component: its outputs batched by type, to read after a step. In
+    /// Gauss-Seidel the outputs refreshed at each communication point are left
+    /// out: their value after the step is overwritten by the refresh at the
+    /// next point before anything reads or records it.
     pub outputs_of: Vec<Vec<Op>>,
 }
 
@@ -394,6 +397,9 @@ impl Plan {
         }
         let mut outputs_of = vec![Vec::new(); components.len()];
         for (oi, o) in outputs.iter().enumerate() {
+            if o.feedthrough && mode == Mode::GaussSeidel {
+                continue;
+            }
             push(
                 &mut outputs_of[o.comp],
                 Op::Get {

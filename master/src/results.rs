@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
-use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::sync::mpsc::{Receiver, Sender, SyncSender, channel, sync_channel};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
@@ -81,22 +81,64 @@ impl Sink {
     }
 }
 
-/// Rows per batch handed to the writer thread.
-const BATCH_ROWS: usize = 256;
+/// Values per batch handed to the writer thread (128 KiB): each hand-over
+/// wakes the writer, which on a virtual machine costs microseconds, so a
+/// narrow file's batch holds thousands of rows.
+const BATCH_VALUES: usize = 16_384;
 /// Batches in flight before `row` waits for the writer (bounded memory).
 const BATCHES_IN_FLIGHT: usize = 16;
+
+/// Rows per batch for rows of `width` values.
+fn batch_rows(width: usize) -> usize {
+    (BATCH_VALUES / width.max(1)).max(1)
+}
 
 /// What the stepping thread sends the writer.
 enum Message {
     /// Whole rows, time first, `1 + names` values each.
     Rows(Vec<f64>),
-    /// Write out everything so far, then answer.
-    Flush(SyncSender<Result<(), String>>),
+    /// Write out everything so far, then answer with the statistics.
+    Flush(SyncSender<(Result<(), String>, Stats)>),
+}
+
+/// Running statistics of the recorded signals, kept by the writer thread.
+#[derive(Clone, Debug, Default)]
+struct Stats {
+    sum_sq: Vec<f64>,
+    max_abs: Vec<f64>,
+    last: Vec<f64>,
+    rows: u64,
+}
+
+impl Stats {
+    fn new(n: usize) -> Stats {
+        Stats {
+            sum_sq: vec![0.0; n],
+            max_abs: vec![0.0; n],
+            last: vec![f64::NAN; n],
+            rows: 0,
+        }
+    }
+
+    /// Adds one row's signal values (time left out).
+    fn add(&mut self, values: &[f64]) {
+        for (((v, s), m), l) in values
+            .iter()
+            .zip(&mut self.sum_sq)
+            .zip(&mut self.max_abs)
+            .zip(&mut self.last)
+        {
+            *s += v * v;
+            *m = m.max(v.abs());
+            *l = *v;
+        }
+        self.rows += 1;
+    }
 }
 
 /// Writes recorded rows: the stepping thread hands raw rows in batches over a
 /// bounded channel to a writer thread, which formats and writes them in
-/// order; the statistics are kept on the stepping side.
+/// order and keeps the statistics (the stepping thread only copies values).
 pub struct Recorder {
     path: PathBuf,
     tx: Option<SyncSender<Message>>,
@@ -104,55 +146,70 @@ pub struct Recorder {
     /// The writer's first I/O error.
     failed: Arc<Mutex<Option<String>>>,
     batch: Vec<f64>,
+    /// Batches the writer has written, emptied, for reuse.
+    spent: Receiver<Vec<f64>>,
+    /// Values in a full batch (whole rows).
+    batch_len: usize,
     names: Vec<String>,
-    sum_sq: Vec<f64>,
-    max_abs: Vec<f64>,
-    last: Vec<f64>,
-    rows: u64,
+    /// The writer's statistics as of the last [`Recorder::flush`].
+    stats: Stats,
 }
 
-/// Formats a value so that it reads back to the same f64.
+/// Formats a value so that it reads back to the same f64: the shortest such
+/// digits (zmij, Schubfach: a quarter of the time of `{}`, which made the CSV
+/// writer the run's bottleneck), written without a trailing ".0" or an
+/// exponent's "+" ("1", "1e16", "0.0005", "1.5e-7").
 pub fn format_value(v: f64, s: &mut String) {
-    use std::fmt::Write as _;
-    let a = v.abs();
-    if v == 0.0 || (1e-4..1e15).contains(&a) {
-        let _ = write!(s, "{v}");
-    } else {
-        let _ = write!(s, "{v:e}");
+    let mut buffer = zmij::Buffer::new();
+    let text = buffer.format(v);
+    match text.split_once('e') {
+        Some((mantissa, exponent)) => {
+            s.push_str(mantissa.strip_suffix(".0").unwrap_or(mantissa));
+            s.push('e');
+            s.push_str(exponent.strip_prefix('+').unwrap_or(exponent));
+        }
+        None => s.push_str(text.strip_suffix(".0").unwrap_or(text)),
     }
 }
 
 /// The writer thread: writes each row whole (a CSV line, a Parquet row);
-/// stops writing at the first error, which it leaves in `failed`.
+/// stops writing at the first error, which it leaves in `failed`. The
+/// statistics count every row sent, written or not.
 fn write_rows(
     mut sink: Sink,
     width: usize,
     rx: Receiver<Message>,
+    spent: Sender<Vec<f64>>,
     failed: Arc<Mutex<Option<String>>>,
 ) {
     let mut error: Option<String> = None;
+    let mut stats = Stats::new(width - 1);
     let fail = |e: String, error: &mut Option<String>| {
         *failed.lock().unwrap_or_else(|p| p.into_inner()) = Some(e.clone());
         *error = Some(e);
     };
     for m in rx {
         match m {
-            Message::Rows(rows) if error.is_none() => {
+            Message::Rows(mut rows) => {
                 for row in rows.chunks_exact(width) {
-                    if let Err(e) = sink.row(row) {
+                    stats.add(&row[1..]);
+                    if error.is_none()
+                        && let Err(e) = sink.row(row)
+                    {
                         fail(e, &mut error);
-                        break;
                     }
                 }
+                // Back to the stepping thread for reuse (it may be gone).
+                rows.clear();
+                let _ = spent.send(rows);
             }
-            Message::Rows(_) => {}
             Message::Flush(ack) => {
                 if error.is_none()
                     && let Err(e) = sink.flush()
                 {
                     fail(e, &mut error);
                 }
-                let _ = ack.send(error.clone().map_or(Ok(()), Err));
+                let _ = ack.send((error.clone().map_or(Ok(()), Err), stats.clone()));
             }
         }
     }
@@ -194,22 +251,22 @@ impl Recorder {
         let n = names.len();
         let failed = Arc::new(Mutex::new(None));
         let (tx, rx) = sync_channel(BATCHES_IN_FLIGHT);
+        let (spent_tx, spent) = channel();
         let f = failed.clone();
         let writer = std::thread::Builder::new()
             .name("armc-results".into())
-            .spawn(move || write_rows(out, n + 1, rx, f))
+            .spawn(move || write_rows(out, n + 1, rx, spent_tx, f))
             .map_err(|e| MasterError::system(format!("cannot start the results writer: {e}")))?;
         Ok(Recorder {
             path: path.to_owned(),
             tx: Some(tx),
             writer: Some(writer),
             failed,
-            batch: Vec::with_capacity(BATCH_ROWS * (n + 1)),
+            batch: Vec::with_capacity(batch_rows(n + 1) * (n + 1)),
+            spent,
+            batch_len: batch_rows(n + 1) * (n + 1),
             names,
-            sum_sq: vec![0.0; n],
-            max_abs: vec![0.0; n],
-            last: vec![f64::NAN; n],
-            rows: 0,
+            stats: Stats::new(n),
         })
     }
 
@@ -232,8 +289,11 @@ impl Recorder {
         if self.batch.is_empty() {
             return Ok(());
         }
-        let width = self.names.len() + 1;
-        let full = std::mem::replace(&mut self.batch, Vec::with_capacity(BATCH_ROWS * width));
+        let next = self
+            .spent
+            .try_recv()
+            .unwrap_or_else(|_| Vec::with_capacity(self.batch_len));
+        let full = std::mem::replace(&mut self.batch, next);
         self.send(Message::Rows(full))
     }
 
@@ -250,13 +310,22 @@ impl Recorder {
                 self.names.len()
             )));
         }
-        for (i, v) in self.batch[start + 1..].iter().enumerate() {
-            self.sum_sq[i] += v * v;
-            self.max_abs[i] = self.max_abs[i].max(v.abs());
-            self.last[i] = *v;
+        if self.batch.len() >= self.batch_len {
+            self.send_batch()?;
         }
-        self.rows += 1;
-        if self.batch.len() >= BATCH_ROWS * (self.names.len() + 1) {
+        Ok(())
+    }
+
+    /// Appends the row of time `t` whose values are `signals[i]` for each
+    /// `i` of `which` (the stepping loop's way: no iterator, no division).
+    #[inline]
+    pub fn row_of(&mut self, t: f64, signals: &[f64], which: &[usize]) -> Result<(), MasterError> {
+        if which.len() != self.names.len() {
+            return self.row(t, which.iter().map(|i| signals[*i]));
+        }
+        self.batch.push(t);
+        self.batch.extend(which.iter().map(|i| signals[*i]));
+        if self.batch.len() >= self.batch_len {
             self.send_batch()?;
         }
         Ok(())
@@ -268,15 +337,19 @@ impl Recorder {
         let (ack, done) = sync_channel(1);
         self.send(Message::Flush(ack))?;
         match done.recv() {
-            Ok(Ok(())) => Ok(()),
-            Ok(Err(e)) => Err(MasterError::system(format!("{}: {e}", self.path.display()))),
+            Ok((written, stats)) => {
+                self.stats = stats;
+                written.map_err(|e| MasterError::system(format!("{}: {e}", self.path.display())))
+            }
             Err(_) => Err(self.error("gone")),
         }
     }
 
-    /// Statistics per signal name.
+    /// Statistics per signal name, over the rows before the last
+    /// [`Recorder::flush`].
     pub fn stats(&self) -> BTreeMap<String, SignalStats> {
-        let n = self.rows.max(1) as f64;
+        let s = &self.stats;
+        let n = s.rows.max(1) as f64;
         self.names
             .iter()
             .enumerate()
@@ -284,9 +357,9 @@ impl Recorder {
                 (
                     name.clone(),
                     SignalStats {
-                        final_value: self.last[i],
-                        rms: (self.sum_sq[i] / n).sqrt(),
-                        max_abs: self.max_abs[i],
+                        final_value: s.last[i],
+                        rms: (s.sum_sq[i] / n).sqrt(),
+                        max_abs: s.max_abs[i],
                     },
                 )
             })
@@ -320,11 +393,35 @@ mod tests {
             -2.5e20,
             123456.789,
             f64::MIN_POSITIVE,
+            f64::MAX,
+            1e16,
+            1.5e-7,
+            5e-324,
         ] {
             let mut s = String::new();
             format_value(v, &mut s);
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{s}");
         }
+        let text = |v: f64| {
+            let mut s = String::new();
+            format_value(v, &mut s);
+            s
+        };
+        // The forms the CSV has always had: no ".0", no "+" in an exponent.
+        assert_eq!(
+            [
+                0.0,
+                -0.0,
+                1.0,
+                0.0005,
+                1e16,
+                1.5e-7,
+                f64::NAN,
+                f64::INFINITY
+            ]
+            .map(text),
+            ["0", "-0", "1", "0.0005", "1e16", "1.5e-7", "NaN", "inf"]
+        );
     }
 
     #[test]
@@ -332,7 +429,7 @@ mod tests {
         // More rows than the channel holds batches of: every row, in order.
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("r.csv");
-        let n = BATCH_ROWS * (BATCHES_IN_FLIGHT + 3) + 7;
+        let n = batch_rows(3) * (BATCHES_IN_FLIGHT + 3) + 7;
         {
             let mut r = Recorder::create(&p, vec!["a".into(), "b".into()]).unwrap();
             for k in 0..n {
@@ -366,7 +463,7 @@ mod tests {
         }
         let mut r = Recorder::create(p, vec!["a".into()]).unwrap();
         let mut failed = None;
-        for k in 0..(BATCH_ROWS * 64) {
+        for k in 0..(batch_rows(2) * 64) {
             if let Err(e) = r.row(k as f64, [1.0].into_iter()) {
                 failed = Some(e);
                 break;

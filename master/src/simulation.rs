@@ -12,7 +12,8 @@ use std::rc::Rc;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use fmi::fmi2::instance::{CoSimulation, Common};
+use armc_fmi2_xml::VarType;
+use fmi::fmi2::instance::Common;
 use serde::Serialize;
 
 use crate::component::{Component, LoadedFmu, load_fmu};
@@ -209,6 +210,75 @@ struct Pending {
     values: Vec<(usize, f64)>,
 }
 
+/// An operation of the stepping loop: Real values go straight between the
+/// FMU and the published signals; everything else through its [`Op`].
+#[derive(Clone)]
+struct StepOp {
+    /// The component called.
+    comp: usize,
+    /// Base steps after the communication point that the values belong to
+    /// (1 for outputs read after a step; named in errors).
+    after: f64,
+    kind: StepKind,
+}
+
+#[derive(Clone)]
+enum StepKind {
+    /// Set Real inputs from published outputs.
+    SetReal { vrs: Box<[u32]>, from: Box<[usize]> },
+    /// Get Real outputs into their published slots.
+    GetReal { vrs: Box<[u32]>, to: Box<[usize]> },
+    /// Step the component by `m` base steps.
+    DoStep { m: u64 },
+    /// Any other operation (file sources, Integer and Boolean signals).
+    Other(Op),
+}
+
+impl StepOp {
+    fn new(op: &Op) -> StepOp {
+        let kind = match op {
+            Op::Set {
+                ty: VarType::Real,
+                vrs,
+                sources,
+                ..
+            } if sources.iter().all(|s| matches!(s, Source::Output(_))) => StepKind::SetReal {
+                vrs: vrs.as_slice().into(),
+                from: sources
+                    .iter()
+                    .filter_map(|s| match s {
+                        Source::Output(o) => Some(*o),
+                        Source::File(_) => None,
+                    })
+                    .collect(),
+            },
+            Op::Get {
+                ty: VarType::Real,
+                vrs,
+                slots,
+                ..
+            } => StepKind::GetReal {
+                vrs: vrs.as_slice().into(),
+                to: slots.as_slice().into(),
+            },
+            op => StepKind::Other(op.clone()),
+        };
+        StepOp {
+            comp: op.comp(),
+            after: 0.0,
+            kind,
+        }
+    }
+
+    /// Values it moves.
+    fn len(&self) -> usize {
+        match &self.kind {
+            StepKind::SetReal { vrs, .. } | StepKind::GetReal { vrs, .. } => vrs.len(),
+            StepKind::DoStep { .. } | StepKind::Other(_) => 0,
+        }
+    }
+}
+
 /// Everything a run holds while it runs.
 struct Run {
     components: Vec<Component>,
@@ -266,7 +336,46 @@ impl Run {
         }
     }
 
-    fn read_after_step(&mut self, comp: usize, visible_at: u64, t: f64) -> Result<(), MasterError> {
+    /// One operation of a communication point. `values` holds at least
+    /// [`StepOp::len`] values (sized once: no capacity checks per call).
+    #[inline(always)]
+    fn step_op(
+        &mut self,
+        op: &StepOp,
+        values: &mut [f64],
+        t: f64,
+        h: f64,
+    ) -> Result<(), MasterError> {
+        if let StepKind::DoStep { m } = op.kind {
+            return self.components[op.comp].do_step(t, m as f64 * h);
+        }
+        let t = t + op.after * h;
+        match &op.kind {
+            StepKind::SetReal { vrs, from } => {
+                let values = &mut values[..from.len()];
+                for (v, o) in values.iter_mut().zip(from.iter()) {
+                    *v = self.published[*o];
+                }
+                self.components[op.comp].set_reals(vrs, values, t)
+            }
+            StepKind::GetReal { vrs, to } => {
+                let values = &mut values[..vrs.len()];
+                self.components[op.comp].get_reals(vrs, values, t)?;
+                for (o, v) in to.iter().zip(values.iter()) {
+                    self.published[*o] = *v;
+                }
+                Ok(())
+            }
+            StepKind::DoStep { .. } => Ok(()),
+            StepKind::Other(op) => self.execute(op, t),
+        }
+    }
+
+    /// Reads the outputs of a component slower than the base step after its
+    /// step and holds them until the master reaches `visible_at`. (Those of a
+    /// component communicating every base step are published at once: until
+    /// the master reaches t_{n+1} nobody reads them.)
+    fn hold_after_step(&mut self, comp: usize, visible_at: u64, t: f64) -> Result<(), MasterError> {
         let pending = &mut self.pending[comp];
         pending.values.clear();
         for op in &self.plan.outputs_of[comp] {
@@ -694,8 +803,39 @@ fn simulate(
         run.execute(op, t0)?;
     }
 
-    let step_ops = run.plan.step_ops.clone();
+    let step_ops: Vec<StepOp> = run.plan.step_ops.iter().map(StepOp::new).collect();
+    let after_step: Vec<Vec<StepOp>> = run
+        .plan
+        .outputs_of
+        .iter()
+        .map(|ops| ops.iter().map(StepOp::new).collect())
+        .collect();
+    let mut values = vec![
+        0.0;
+        step_ops
+            .iter()
+            .chain(after_step.iter().flatten())
+            .map(StepOp::len)
+            .max()
+            .unwrap_or(0)
+    ];
     let factors: Vec<u64> = run.components.iter().map(|c| c.step_factor).collect();
+    let multi_rate = factors.iter().any(|m| *m != 1);
+    // Single-rate: every step, each component's step then its outputs.
+    let steps: Vec<StepOp> = (0..factors.len())
+        .flat_map(|comp| {
+            let step = StepOp {
+                comp,
+                after: 0.0,
+                kind: StepKind::DoStep { m: 1 },
+            };
+            let reads = after_step[comp].iter().cloned().map(|mut op| {
+                op.after = 1.0;
+                op
+            });
+            std::iter::once(step).chain(reads)
+        })
+        .collect();
     let mut progress = Progress {
         bar: None,
         enabled: opts.progress,
@@ -706,24 +846,27 @@ fn simulate(
     // of their step factor), kept by counters: a u64 division per operation
     // and step cost more than the master's other work on small models.
     let mut next_due = vec![0u64; factors.len()];
-    let mut due = vec![false; factors.len()];
+    let mut due = vec![true; factors.len()];
     let mut next_row = 0u64;
+    let mut rows = shared.rows();
     for n in 0..=n_steps {
         let t = t0 + n as f64 * h;
-        for ((d, next), &m) in due.iter_mut().zip(&mut next_due).zip(&factors) {
-            *d = n == *next;
-            if *d {
-                *next = n + m;
+        if multi_rate {
+            for ((d, next), &m) in due.iter_mut().zip(&mut next_due).zip(&factors) {
+                *d = n == *next;
+                if *d {
+                    *next = n + m;
+                }
             }
+            run.release(n);
         }
-        run.release(n);
         for op in &step_ops {
-            if due[op.comp()] {
-                run.execute(op, t)?;
+            if due[op.comp] {
+                run.step_op(op, &mut values, t, h)?;
             }
         }
         if n == next_row || n == n_steps {
-            shared.row(t, recorded.iter().map(|o| run.published[*o]))?;
+            rows.row(t, &run.published, recorded)?;
             if n == next_row {
                 next_row = n + record_every;
             }
@@ -731,11 +874,22 @@ fn simulate(
         if n == n_steps {
             break;
         }
+        if !multi_rate {
+            for op in &steps {
+                run.step_op(op, &mut values, t, h)?;
+            }
+        }
         for (ci, &m) in factors.iter().enumerate() {
-            if due[ci] && n + m <= n_steps {
+            if multi_rate && due[ci] && n + m <= n_steps {
                 let hc = m as f64 * h;
-                run.components[ci].call("fmi2DoStep", t, |i| i.do_step(t, hc, true).map(drop))?;
-                run.read_after_step(ci, n + m, t + hc)?;
+                run.components[ci].do_step(t, hc)?;
+                if m == 1 {
+                    for op in &after_step[ci] {
+                        run.step_op(op, &mut values, t + hc, h)?;
+                    }
+                } else {
+                    run.hold_after_step(ci, n + m, t + hc)?;
+                }
             }
         }
         shared.set_steps(n + 1);

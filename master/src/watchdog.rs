@@ -66,6 +66,30 @@ pub struct Shared {
     pub watch: Option<std::sync::Arc<Watch>>,
 }
 
+/// The stepping loop's way to the results file. Unwatched, it holds the file
+/// for the whole loop: nobody else takes it then, and a row costs no lock.
+/// Watched, each row takes the lock, so that the watcher can close the file
+/// while the stepping thread is stuck in a call.
+pub struct Rows<'a> {
+    shared: &'a Shared,
+    held: Option<MutexGuard<'a, Option<Recorder>>>,
+}
+
+impl Rows<'_> {
+    /// Appends the row of `signals[i]` for each `i` of `which` (see
+    /// [`Shared::row`] and [`Recorder::row_of`]).
+    #[inline]
+    pub fn row(&mut self, t: f64, signals: &[f64], which: &[usize]) -> Result<(), MasterError> {
+        match &mut self.held {
+            Some(held) => match held.as_mut() {
+                Some(r) => r.row_of(t, signals, which),
+                None => Ok(()),
+            },
+            None => self.shared.row(t, which.iter().map(|i| signals[*i])),
+        }
+    }
+}
+
 fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|p| p.into_inner())
 }
@@ -106,6 +130,14 @@ impl Shared {
         match r.as_mut() {
             Some(r) => r.row(t, values),
             None => Ok(()),
+        }
+    }
+
+    /// Where the stepping loop writes its rows (see [`Rows`]).
+    pub fn rows(&self) -> Rows<'_> {
+        Rows {
+            shared: self,
+            held: self.watch.is_none().then(|| lock(&self.recorder)),
         }
     }
 

@@ -4,6 +4,7 @@ simulation.rs) but sharing no code with it: same SSP system, same
 Gauss-Seidel order over the direct-feedthrough graph, same multi-rate hold.
 The results must agree to 1e-12."""
 
+import json
 import os
 import pathlib
 import shutil
@@ -162,3 +163,25 @@ def test_rust_master_equals_the_fmpy_master(system):
     for name in py_header:
         a, b = py[:, py_header.index(name)], rs[:, rs_header.index(name)]
         assert np.max(np.abs(a - b)) <= 1e-12 * max(1.0, np.max(np.abs(a))), name
+
+
+@pytest.mark.parametrize("mode", ["gauss-seidel", "jacobi"])
+def test_a_feedthrough_output_is_read_once_per_point(mode):
+    """Gauss-Seidel refreshes a feedthrough output (a gain's y) at every
+    communication point before anything reads or records it, so the master
+    does not also read it after the step; Jacobi has no refresh and reads it
+    after the step. Counted by --profile on chain.ssd (100 steps of 0.01 s):
+    gain1's calls are fmi2SetupExperiment, fmi2SetReal k, Enter-, the
+    initialization set u and get y, Exit-, the get y after it (7), then
+    Gauss-Seidel: a set u and a get y at each of the 101 points and 100
+    doSteps; Jacobi: 101 sets, 100 doSteps, 100 gets after them; and
+    fmi2Terminate. (That the values are the same as reading after every step
+    is what test_rust_master_equals_the_fmpy_master checks: its fmpy master
+    reads every output after every step.)"""
+    with tempfile.TemporaryDirectory() as d:
+        subprocess.run([str(TARGET / "release" / "armc"), "run", str(ROOT / "tests" / "systems" / "chain.ssd"),
+                        "--out", d, "--profile", "--mode", mode], check=True, capture_output=True)
+        with open(os.path.join(d, "summary.json")) as f:
+            calls = {c["name"]: c["fmi_calls"] for c in json.load(f)["components"]}
+    expected = 7 + (101 * 2 + 100 if mode == "gauss-seidel" else 101 + 100 + 100) + 1
+    assert calls["gain1"] == expected == calls["gain2"], calls
