@@ -225,13 +225,33 @@ struct StepOp {
 #[derive(Clone)]
 enum StepKind {
     /// Set Real inputs from published outputs.
-    SetReal { vrs: Box<[u32]>, from: Box<[usize]> },
+    SetReal { vrs: Box<[u32]>, from: Slots },
     /// Get Real outputs into their published slots.
-    GetReal { vrs: Box<[u32]>, to: Box<[usize]> },
+    GetReal { vrs: Box<[u32]>, to: Slots },
     /// Step the component by `m` base steps.
     DoStep { m: u64 },
     /// Any other operation (file sources, Integer and Boolean signals).
     Other(Op),
+}
+
+/// Published slots of one operation: a run of consecutive slots (a preview or
+/// an estimate over the horizon, connected in order) goes to and from the FMU
+/// without a copy.
+#[derive(Clone)]
+enum Slots {
+    /// `start..start + len`.
+    Run(usize),
+    /// Anywhere.
+    Scattered(Box<[usize]>),
+}
+
+impl Slots {
+    fn new(slots: &[usize]) -> Slots {
+        match slots.first() {
+            Some(&s) if slots.iter().enumerate().all(|(i, o)| *o == s + i) => Slots::Run(s),
+            _ => Slots::Scattered(slots.into()),
+        }
+    }
 }
 
 impl StepOp {
@@ -244,13 +264,15 @@ impl StepOp {
                 ..
             } if sources.iter().all(|s| matches!(s, Source::Output(_))) => StepKind::SetReal {
                 vrs: vrs.as_slice().into(),
-                from: sources
-                    .iter()
-                    .filter_map(|s| match s {
-                        Source::Output(o) => Some(*o),
-                        Source::File(_) => None,
-                    })
-                    .collect(),
+                from: Slots::new(
+                    &sources
+                        .iter()
+                        .filter_map(|s| match s {
+                            Source::Output(o) => Some(*o),
+                            Source::File(_) => None,
+                        })
+                        .collect::<Vec<_>>(),
+                ),
             },
             Op::Get {
                 ty: VarType::Real,
@@ -259,7 +281,7 @@ impl StepOp {
                 ..
             } => StepKind::GetReal {
                 vrs: vrs.as_slice().into(),
-                to: slots.as_slice().into(),
+                to: Slots::new(slots),
             },
             op => StepKind::Other(op.clone()),
         };
@@ -351,21 +373,33 @@ impl Run {
         }
         let t = t + op.after * h;
         match &op.kind {
-            StepKind::SetReal { vrs, from } => {
-                let values = &mut values[..from.len()];
-                for (v, o) in values.iter_mut().zip(from.iter()) {
-                    *v = self.published[*o];
+            StepKind::SetReal { vrs, from } => match from {
+                Slots::Run(s) => {
+                    let values = &self.published[*s..*s + vrs.len()];
+                    self.components[op.comp].set_reals(vrs, values, t)
                 }
-                self.components[op.comp].set_reals(vrs, values, t)
-            }
-            StepKind::GetReal { vrs, to } => {
-                let values = &mut values[..vrs.len()];
-                self.components[op.comp].get_reals(vrs, values, t)?;
-                for (o, v) in to.iter().zip(values.iter()) {
-                    self.published[*o] = *v;
+                Slots::Scattered(from) => {
+                    let values = &mut values[..from.len()];
+                    for (v, o) in values.iter_mut().zip(from.iter()) {
+                        *v = self.published[*o];
+                    }
+                    self.components[op.comp].set_reals(vrs, values, t)
                 }
-                Ok(())
-            }
+            },
+            StepKind::GetReal { vrs, to } => match to {
+                Slots::Run(s) => {
+                    let values = &mut self.published[*s..*s + vrs.len()];
+                    self.components[op.comp].get_reals(vrs, values, t)
+                }
+                Slots::Scattered(to) => {
+                    let values = &mut values[..vrs.len()];
+                    self.components[op.comp].get_reals(vrs, values, t)?;
+                    for (o, v) in to.iter().zip(values.iter()) {
+                        self.published[*o] = *v;
+                    }
+                    Ok(())
+                }
+            },
             StepKind::DoStep { .. } => Ok(()),
             StepKind::Other(op) => self.execute(op, t),
         }
@@ -900,4 +934,22 @@ fn simulate(
         c.terminate(stop)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn consecutive_slots_are_a_run_others_are_scattered() {
+        assert!(matches!(Slots::new(&[7]), Slots::Run(7)));
+        assert!(matches!(Slots::new(&[3, 4, 5, 6]), Slots::Run(3)));
+        for slots in [&[3, 5][..], &[4, 3], &[1, 2, 2]] {
+            match Slots::new(slots) {
+                Slots::Scattered(s) => assert_eq!(&*s, slots),
+                Slots::Run(_) => panic!("{slots:?} is not a run"),
+            }
+        }
+        assert!(matches!(Slots::new(&[]), Slots::Scattered(_)));
+    }
 }
