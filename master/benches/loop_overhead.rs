@@ -9,9 +9,11 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use armc_master::load;
 use armc_master::results::Format;
-use armc_master::{RunOptions, load, run};
 use fmi::fmi2::instance::Common;
+
+mod timed;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -144,20 +146,7 @@ fn direct_plan(path: &std::path::Path, stop: f64) -> (Duration, u64) {
 
 /// The master on the default closed loop, recording nothing or everything.
 fn master_loop(record: Option<Format>) -> Duration {
-    let system = load(&root().join(LOOP_SYSTEM)).unwrap();
-    let out = std::env::temp_dir().join(format!("armc-bench-loop-{}", std::process::id()));
-    let mut o = RunOptions::new(&out);
-    o.stop_time = Some(LOOP_STOP);
-    match record {
-        None => o.record = Some(Vec::new()),
-        Some(f) => o.format = f,
-    }
-    let start = Instant::now();
-    let outcome = run(&system, &o);
-    let t = start.elapsed();
-    assert!(outcome.error.is_none(), "{:?}", outcome.error);
-    let _ = std::fs::remove_dir_all(&out);
-    t
+    timed::master_run(&root().join(LOOP_SYSTEM), Some(LOOP_STOP), record).0
 }
 
 fn main() {

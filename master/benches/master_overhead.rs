@@ -11,8 +11,9 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use armc_master::results::Format;
-use armc_master::{RunOptions, load, run};
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+
+mod timed;
 
 const H: f64 = 0.0005;
 const STEPS: usize = 112_000;
@@ -83,19 +84,8 @@ fn direct() -> Duration {
 
 /// The master recording nothing (`None`) or every output in `format`.
 fn master(record: Option<Format>) -> Duration {
-    let system = load(&root().join("tests/systems/six_chain.ssd")).unwrap();
-    let out = std::env::temp_dir().join(format!("armc-bench-{}", std::process::id()));
-    let mut o = RunOptions::new(&out);
-    match record {
-        None => o.record = Some(Vec::new()),
-        Some(f) => o.format = f,
-    }
-    let start = Instant::now();
-    let outcome = run(&system, &o);
-    let t = start.elapsed();
-    assert!(outcome.error.is_none(), "{:?}", outcome.error);
-    assert_eq!(outcome.summary.steps as usize, STEPS);
-    let _ = std::fs::remove_dir_all(&out);
+    let (t, steps) = timed::master_run(&root().join("tests/systems/six_chain.ssd"), None, record);
+    assert_eq!(steps as usize, STEPS);
     t
 }
 
