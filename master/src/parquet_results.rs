@@ -27,10 +27,18 @@ pub fn row_group(width: usize) -> usize {
     (ROW_GROUP_VALUES / width.max(1)).clamp(1024, 16_384)
 }
 
-/// Writes rows of `1 + names` values into a Parquet file.
+/// Writes rows of `1 + names` values into a Parquet file. Rows are kept as
+/// they come (row-major, one copy per row) and turned into columns when a row
+/// group is written: pushing each value onto its own column's vector touched a
+/// cache line per value, which bounded runs recording ~1,500 signals.
 pub struct ParquetSink {
     writer: Option<SerializedFileWriter<BufWriter<File>>>,
-    columns: Vec<Vec<f64>>,
+    /// Values per row.
+    width: usize,
+    /// The rows of the group being filled.
+    block: Vec<f64>,
+    /// One column of the group, on its way to the writer.
+    column: Vec<f64>,
 }
 
 fn err(e: impl std::fmt::Display) -> String {
@@ -61,9 +69,12 @@ impl ParquetSink {
         let writer =
             SerializedFileWriter::new(BufWriter::new(file), Arc::new(schema), Arc::new(props))
                 .map_err(err)?;
+        let width = names.len() + 1;
         Ok(ParquetSink {
             writer: Some(writer),
-            columns: vec![Vec::with_capacity(row_group(names.len() + 1)); names.len() + 1],
+            width,
+            block: Vec::with_capacity(row_group(width) * width),
+            column: Vec::with_capacity(row_group(width)),
         })
     }
 
@@ -72,10 +83,15 @@ impl ParquetSink {
         if self.writer.is_none() {
             return Err("the Parquet file is already finished".into());
         }
-        for (c, v) in self.columns.iter_mut().zip(row) {
-            c.push(*v);
+        if row.len() != self.width {
+            return Err(format!(
+                "a row of {} values for {} Parquet columns",
+                row.len(),
+                self.width
+            ));
         }
-        if self.columns[0].len() >= row_group(self.columns.len()) {
+        self.block.extend_from_slice(row);
+        if self.block.len() >= row_group(self.width) * self.width {
             self.write_group()?;
         }
         Ok(())
@@ -85,23 +101,29 @@ impl ParquetSink {
         let Some(w) = self.writer.as_mut() else {
             return Ok(());
         };
-        if self.columns[0].is_empty() {
+        if self.block.is_empty() {
             return Ok(());
         }
         let mut group = w.next_row_group().map_err(err)?;
-        let mut columns = self.columns.iter_mut();
+        let mut c = 0;
         while let Some(mut col) = group.next_column().map_err(err)? {
-            let values = columns.next().ok_or("more Parquet columns than signals")?;
+            if c >= self.width {
+                return Err("more Parquet columns than signals".into());
+            }
+            self.column.clear();
+            self.column
+                .extend(self.block.iter().skip(c).step_by(self.width));
             match col.untyped() {
-                ColumnWriter::DoubleColumnWriter(c) => {
-                    c.write_batch(values, None, None).map_err(err)?;
+                ColumnWriter::DoubleColumnWriter(cw) => {
+                    cw.write_batch(&self.column, None, None).map_err(err)?;
                 }
                 _ => return Err("a Parquet column that is not float64".into()),
             }
             col.close().map_err(err)?;
-            values.clear();
+            c += 1;
         }
         group.close().map_err(err)?;
+        self.block.clear();
         Ok(())
     }
 
@@ -184,5 +206,41 @@ mod tests {
             }
         }
         assert!(cols.iter().all(|c| c.len() == n));
+    }
+
+    #[test]
+    fn wide_rows_become_their_columns() {
+        // 300 signals: row groups of 2^20 / 301 = 3,483 rows; two and a bit.
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("w.parquet");
+        let names: Vec<String> = (0..300).map(|i| format!("c.x{i}")).collect();
+        let mut s = ParquetSink::create(File::create(&p).unwrap(), &names).unwrap();
+        let group = row_group(301);
+        assert_eq!(group, (1 << 20) / 301);
+        let n = 2 * group + 5;
+        let value = |k: usize, c: usize| (k * 1000 + c) as f64 + 0.25;
+        for k in 0..n {
+            let row: Vec<f64> = (0..301).map(|c| value(k, c)).collect();
+            s.push_row(&row).unwrap();
+        }
+        assert!(
+            s.push_row(&[0.0; 3])
+                .unwrap_err()
+                .contains("3 values for 301")
+        );
+        s.finish().unwrap();
+        let (h, cols) = read_all(&p).unwrap();
+        assert_eq!(h.len(), 301);
+        assert_eq!(h[300], "c.x299");
+        for (c, col) in cols.iter().enumerate() {
+            assert_eq!(col.len(), n);
+            for k in [0, group - 1, group, n - 1] {
+                assert_eq!(
+                    col[k].to_bits(),
+                    value(k, c).to_bits(),
+                    "row {k} column {c}"
+                );
+            }
+        }
     }
 }

@@ -51,7 +51,7 @@ impl Format {
 /// Where the writer thread puts rows.
 enum Sink {
     Csv(BufWriter<File>, String),
-    Parquet(ParquetSink),
+    Parquet(Box<ParquetSink>),
 }
 
 impl Sink {
@@ -246,7 +246,9 @@ impl Recorder {
                 writeln!(out, "{header}").map_err(|e| io(e.to_string()))?;
                 Sink::Csv(out, String::new())
             }
-            Format::Parquet => Sink::Parquet(ParquetSink::create(file, &names).map_err(io)?),
+            Format::Parquet => {
+                Sink::Parquet(Box::new(ParquetSink::create(file, &names).map_err(io)?))
+            }
         };
         let n = names.len();
         let failed = Arc::new(Mutex::new(None));

@@ -81,7 +81,7 @@ fn or_unknown(x: Option<f64>) -> f64 {
 }
 
 impl Model for EcgDetectorFmu {
-    const STATE_VERSION: u32 = 3;
+    const STATE_VERSION: u32 = 4;
 
     fn description() -> &'static ModelDescription {
         &MODEL_DESCRIPTION

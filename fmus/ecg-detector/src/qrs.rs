@@ -75,6 +75,16 @@ pub struct Settings {
     /// threshold more often than a real beat comes early, and an early beat
     /// is steep.
     pub noise_t_reach: f64,
+    /// An early small candidate ([`SPIKE`]) whose finest scale (2^1) is more
+    /// than this times the recent QRS complexes' ratio of the finest to the
+    /// QRS scale (2^3) is noise, not a beat (0: off). Muscle and electrode
+    /// noise between beats is steep but narrow; a small early beat (the
+    /// aberrant beats of record 201) keeps its QRS's spectrum. Chosen with
+    /// SPIKE on synthesised noise over MIT-BIH 101, 106, 112, 115 and 122
+    /// (muscle and electrode, 18/12/6 dB, seed 2; not 118 or 119) from the
+    /// grid 0.7-0.9 / 0.2-0.4 / 1.5-3.0, as the most false beats removed less
+    /// beats lost there, without a net loss on MIT-BIH DS1's clean records.
+    pub noise_spike: f64,
 }
 
 /// Noise ratios up to this are clean ECG (MIT-BIH DS1's clean stretches stay
@@ -96,6 +106,16 @@ pub fn quality(noise_ratio: f64) -> f64 {
 /// times the threshold: a T wave peaks at a fixed delay after its QRS, well
 /// before that at the rates where the window matters, and is flatter.
 const EARLY_BEAT: (f64, f64, f64) = (0.55, 0.35, 1.3);
+
+/// A candidate may be a burst of noise ([`Settings::noise_spike`]) if it
+/// comes before SPIKE.0 mean RR after the last QRS and its feature peak is
+/// below SPIKE.1 of the recent QRS peaks' mean.
+const SPIKE: (f64, f64) = (0.8, 0.4);
+
+/// The mean of a history, if it has any entries.
+fn mean(q: &VecDeque<f64>) -> Option<f64> {
+    (!q.is_empty()).then(|| q.iter().sum::<f64>() / q.len() as f64)
+}
 
 /// A QRS is overdue this many mean RR intervals after the last one.
 const OVERDUE: f64 = 1.9;
@@ -131,6 +151,7 @@ impl Default for Settings {
             displace: 1.1,
             noise_gain: 0.0,
             noise_t_reach: 0.9,
+            noise_spike: 1.8,
         }
     }
 }
@@ -156,19 +177,27 @@ pub struct QrsDetector {
     x: VecDeque<f64>,
     terms: VecDeque<f64>,
     slopes: VecDeque<f64>,
+    /// |W_2^1 x| per working sample, beside `slopes` (|W_2^3 x|).
+    fine: VecDeque<f64>,
     integral: f64,
     /// The running maximum of the feature since the last decision: (n, value, slope).
     candidate: Option<(u64, f64, f64)>,
     /// Where the running candidate started.
     candidate_start: u64,
+    /// The running candidate's ratio of its finest to its QRS scale.
+    candidate_fine: f64,
     spk: f64,
     npk: f64,
     learning: (f64, f64),
     last_qrs: Option<(f64, f64)>,
     /// A doubtful QRS waiting: (feature-peak sample, R time, peak, slope).
     pending: Option<(u64, f64, f64, f64)>,
+    /// The waiting QRS's ratio of its finest to its QRS scale.
+    pending_fine: f64,
     /// The feature peaks of the last accepted QRS complexes.
     recent: VecDeque<f64>,
+    /// Their ratios of the finest to the QRS scale.
+    recent_fine: VecDeque<f64>,
     /// The running mean RR interval (s).
     rr_mean: Option<f64>,
     /// The running maximum of the feature over the last LEVEL_SPAN mean RR.
@@ -188,15 +217,19 @@ impl QrsDetector {
             x: VecDeque::new(),
             terms: VecDeque::new(),
             slopes: VecDeque::new(),
+            fine: VecDeque::new(),
             integral: 0.0,
             candidate: None,
             candidate_start: 0,
+            candidate_fine: 0.0,
             spk: 0.0,
             npk: 0.0,
             learning: (0.0, 0.0),
             last_qrs: None,
             pending: None,
+            pending_fine: 0.0,
             recent: VecDeque::new(),
+            recent_fine: VecDeque::new(),
             rr_mean: None,
             fmax: VecDeque::new(),
             learned: VecDeque::new(),
@@ -235,6 +268,7 @@ impl QrsDetector {
         let term = w[1] * w[1] + 2.0 * w[2] * w[2];
         self.x.push_back(v);
         self.slopes.push_back(w[2].abs());
+        self.fine.push_back(w[0].abs());
         self.terms.push_back(term);
         self.integral += term;
         if self.terms.len() > win {
@@ -243,6 +277,7 @@ impl QrsDetector {
         while self.x.len() > keep {
             self.x.pop_front();
             self.slopes.pop_front();
+            self.fine.pop_front();
         }
         let f = self.integral.max(0.0);
         // The largest feature value of the last LEVEL_SPAN mean RR intervals
@@ -274,9 +309,22 @@ impl QrsDetector {
             .rev()
             .take(win)
             .fold(0.0f64, |m, s| m.max(*s));
+        let fine_now = || {
+            let f = self
+                .fine
+                .iter()
+                .rev()
+                .take(win)
+                .fold(0.0f64, |m, s| m.max(*s));
+            f / slope_now.max(f64::MIN_POSITIVE)
+        };
         match self.candidate {
-            Some((_, peak, _)) if f > peak => self.candidate = Some((n, f, slope_now)),
+            Some((_, peak, _)) if f > peak => {
+                self.candidate_fine = fine_now();
+                self.candidate = Some((n, f, slope_now));
+            }
             None => {
+                self.candidate_fine = fine_now();
                 self.candidate = Some((n, f, slope_now));
                 self.candidate_start = n;
             }
@@ -297,7 +345,7 @@ impl QrsDetector {
             let displaced = peak > self.s.displace * wpeak
                 && (pn as f64 / WORKING_RATE - wr) < DISPLACE_WINDOW + self.s.r_search;
             if !displaced {
-                out = Some(self.accept(wr, wpeak, wslope));
+                out = Some(self.accept(wr, wpeak, wslope, self.pending_fine));
             }
         }
         if f > 0.5 * peak && n - pn < force {
@@ -333,7 +381,7 @@ impl QrsDetector {
         {
             self.pending = None;
             if !(peak > self.s.displace * wpeak && r_time - wr < DISPLACE_WINDOW) {
-                out = Some(self.accept(wr, wpeak, wslope));
+                out = Some(self.accept(wr, wpeak, wslope, self.pending_fine));
             }
         }
         let is_qrs = peak > thr
@@ -352,7 +400,12 @@ impl QrsDetector {
                     let early_beat = self.rr_mean.is_some_and(|rr| dt >= EARLY_BEAT.0 * rr)
                         && slope >= EARLY_BEAT.1 * s_last
                         && peak >= EARLY_BEAT.2 * thr;
-                    dt >= self.s.refractory && (!t_wave || early_beat)
+                    let spike = self.s.noise_spike > 0.0
+                        && self.rr_mean.is_some_and(|rr| dt < SPIKE.0 * rr)
+                        && mean(&self.recent).is_some_and(|m| peak < SPIKE.1 * m)
+                        && mean(&self.recent_fine)
+                            .is_some_and(|m| self.candidate_fine > self.s.noise_spike * m);
+                    dt >= self.s.refractory && (!t_wave || early_beat) && !spike
                 }
                 None => true,
             };
@@ -361,8 +414,9 @@ impl QrsDetector {
             self.npk = (1.0 - r) * self.npk + r * peak;
         } else if out.is_some() || peak < self.s.doubt * self.recent_max() {
             self.pending = Some((pn, r_time, peak, slope));
+            self.pending_fine = self.candidate_fine;
         } else {
-            out = Some(self.accept(r_time, peak, slope));
+            out = Some(self.accept(r_time, peak, slope, self.candidate_fine));
         }
         out
     }
@@ -396,7 +450,9 @@ impl QrsDetector {
             .skip((n - pn) as usize)
             .take((self.s.window * WORKING_RATE).round() as usize)
             .fold(0.0f64, |m, s| m.max(*s));
-        Some(self.accept(r_time, peak, slope))
+        // No finest-scale ratio from the learning time: the template starts
+        // with the next QRS.
+        Some(self.accept(r_time, peak, slope, f64::NAN))
     }
 
     /// The largest feature peak of the recent QRS complexes (the signal
@@ -412,9 +468,13 @@ impl QrsDetector {
             })
     }
 
-    /// Takes a QRS: the signal level follows its peak.
-    fn accept(&mut self, r_time: f64, peak: f64, slope: f64) -> Qrs {
+    /// Takes a QRS: the signal level follows its peak, the template of the
+    /// finest-scale ratio its `fine` ratio.
+    fn accept(&mut self, r_time: f64, peak: f64, slope: f64, fine: f64) -> Qrs {
         push_bounded(&mut self.recent, peak, RECENT);
+        if fine.is_finite() {
+            push_bounded(&mut self.recent_fine, fine, RECENT);
+        }
         let r = self.s.adapt;
         self.spk = (1.0 - r) * self.spk + r * peak;
         if let Some((t_last, _)) = self.last_qrs {
@@ -475,6 +535,10 @@ impl Persist for QrsDetector {
         }
         put_opt(w, self.last_qrs.map(|(t, s)| [t, s]));
         put_opt(w, self.pending.map(|(n, t, p, s)| [n as f64, t, p, s]));
+        put_deque(w, &self.fine);
+        put_deque(w, &self.recent_fine);
+        w.put_f64(self.candidate_fine);
+        w.put_f64(self.pending_fine);
         put_opt(w, self.rr_mean.map(|m| [m]));
         put_deque(w, &self.learned);
         w.put_u64(self.fmax.len() as u64);
@@ -506,6 +570,10 @@ impl Persist for QrsDetector {
             Some([n, t, p, s]) => Some((count_of(n, "waiting QRS")?, t, p, s)),
             None => None,
         };
+        self.fine = get_deque(r, QUEUE_MAX, "QRS finest-scale window")?;
+        self.recent_fine = get_deque(r, RECENT, "recent QRS finest-scale ratios")?;
+        self.candidate_fine = r.f64("QRS candidate finest-scale ratio")?;
+        self.pending_fine = r.f64("waiting QRS finest-scale ratio")?;
         self.rr_mean = get_opt::<1>(r, "mean RR")?.map(|[m]| m);
         self.learned = get_deque(r, LEARNED_MAX, "learning feature")?;
         let k = r.u64("feature maxima")?;
@@ -679,5 +747,53 @@ mod tests {
         assert!(f0 > 0, "no false beats to remove at this level: {f0}");
         assert!(f9 < f0, "false beats {f0} without, {f9} with the reach");
         assert!(m9 <= m0 + 1, "missed {m0} without, {m9} with the reach");
+    }
+
+    /// The regular test train (QRS 1.2 mV, σ 10 ms) with, 0.45 s after every
+    /// other R (0.54 RR, out of the T window), either a narrow spike
+    /// (Gaussian, σ 3 ms, 0.8 mV) or a small early beat of the QRS's shape
+    /// (σ 10 ms, 0.5 mV), both under SPIKE.1 of the QRS's feature: how many
+    /// of the 20 extra peaks are reported as beats, with `noise_spike`.
+    fn extras_found(narrow: bool, noise_spike: f64) -> usize {
+        let (a, sd) = if narrow { (0.8, 0.003) } else { (0.5, 0.01) };
+        let fs = 360.0;
+        let (mut x, beats) = crate::test_signal::beat_train(fs, 50.0, 0.83);
+        let extras: Vec<f64> = beats[10..]
+            .iter()
+            .step_by(2)
+            .take(20)
+            .map(|b| b + 0.45)
+            .collect();
+        for (i, v) in x.iter_mut().enumerate() {
+            let t = i as f64 / fs;
+            for e in &extras {
+                let d = t - e;
+                *v += a * (-d * d / (2.0 * sd * sd)).exp();
+            }
+        }
+        let s = Settings {
+            noise_spike,
+            ..Settings::default()
+        };
+        let mut d = QrsDetector::new(fs, s);
+        let found: Vec<f64> = x
+            .iter()
+            .filter_map(|v| d.push(*v))
+            .map(|q| q.peak)
+            .collect();
+        extras
+            .iter()
+            .filter(|e| found.iter().any(|f| (f - *e).abs() < 0.03))
+            .count()
+    }
+
+    #[test]
+    fn a_narrow_spike_between_beats_is_not_a_beat_a_small_early_beat_is() {
+        // Without the check every narrow spike passes as a beat; with it
+        // none does, and the small early beats of QRS shape all still do.
+        assert_eq!(extras_found(true, 0.0), 20);
+        assert_eq!(extras_found(true, Settings::default().noise_spike), 0);
+        assert_eq!(extras_found(false, 0.0), 20);
+        assert_eq!(extras_found(false, Settings::default().noise_spike), 20);
     }
 }
