@@ -112,6 +112,11 @@ const EARLY_BEAT: (f64, f64, f64) = (0.55, 0.35, 1.3);
 /// below SPIKE.1 of the recent QRS peaks' mean.
 const SPIKE: (f64, f64) = (0.8, 0.4);
 
+/// The largest of the last `n` entries of a window (0 if empty).
+fn max_of_last(q: &VecDeque<f64>, n: usize) -> f64 {
+    q.iter().rev().take(n).fold(0.0f64, |m, s| m.max(*s))
+}
+
 /// The mean of a history, if it has any entries.
 fn mean(q: &VecDeque<f64>) -> Option<f64> {
     (!q.is_empty()).then(|| q.iter().sum::<f64>() / q.len() as f64)
@@ -303,21 +308,8 @@ impl QrsDetector {
             }
             return None;
         }
-        let slope_now = self
-            .slopes
-            .iter()
-            .rev()
-            .take(win)
-            .fold(0.0f64, |m, s| m.max(*s));
-        let fine_now = || {
-            let f = self
-                .fine
-                .iter()
-                .rev()
-                .take(win)
-                .fold(0.0f64, |m, s| m.max(*s));
-            f / slope_now.max(f64::MIN_POSITIVE)
-        };
+        let slope_now = max_of_last(&self.slopes, win);
+        let fine_now = || max_of_last(&self.fine, win) / slope_now.max(f64::MIN_POSITIVE);
         match self.candidate {
             Some((_, peak, _)) if f > peak => {
                 self.candidate_fine = fine_now();
@@ -628,8 +620,17 @@ mod tests {
     }
 
     fn detect(fs: f64, x: &[f64]) -> Vec<Qrs> {
-        let mut det = QrsDetector::new(fs, Settings::default());
+        detect_with(fs, Settings::default(), x)
+    }
+
+    fn detect_with(fs: f64, s: Settings, x: &[f64]) -> Vec<Qrs> {
+        let mut det = QrsDetector::new(fs, s);
         x.iter().filter_map(|v| det.push(*v)).collect()
+    }
+
+    /// The R peak times found in `x` with the settings `s`.
+    fn peaks(fs: f64, s: Settings, x: &[f64]) -> Vec<f64> {
+        detect_with(fs, s, x).iter().map(|q| q.peak).collect()
     }
 
     /// The largest QRS of the learning time (0.6 s) is reported at its end
@@ -714,12 +715,7 @@ mod tests {
             noise_t_reach: reach,
             ..Settings::default()
         };
-        let mut d = QrsDetector::new(fs, s);
-        let found: Vec<f64> = noisy
-            .iter()
-            .filter_map(|v| d.push(*v))
-            .map(|q| q.peak)
-            .collect();
+        let found = peaks(fs, s, &noisy);
         let near = |t: f64, set: &[f64]| set.iter().any(|b| (b - t).abs() <= 0.15);
         let after = |t: &&f64| **t >= 6.0 && **t <= 59.0;
         let false_ = found
@@ -775,12 +771,7 @@ mod tests {
             noise_spike,
             ..Settings::default()
         };
-        let mut d = QrsDetector::new(fs, s);
-        let found: Vec<f64> = x
-            .iter()
-            .filter_map(|v| d.push(*v))
-            .map(|q| q.peak)
-            .collect();
+        let found = peaks(fs, s, &x);
         extras
             .iter()
             .filter(|e| found.iter().any(|f| (f - *e).abs() < 0.03))
