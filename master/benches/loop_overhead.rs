@@ -1,10 +1,10 @@
-//! The master's own cost on the default closed loop
-//! (experiments/systems/rhmpc-ecg-period-4-4.ssd, the default run's system),
-//! against the plan's FMI calls made in a plain loop; and what recording all
-//! of its ~1,500 outputs costs. The four cases run in turn, three rounds; each
-//! case's fastest counts. Run with `build-scripts/bench` (needs dist/fmus).
-//! (Its own binary: the six-block chain's bench, a few nanoseconds per call,
-//! moves by several per cent with the code around it.)
+//! The master's own cost on a whole system, given as the argument
+//! (`cargo bench --bench loop_overhead -- SYSTEM.ssd`; `build-scripts/bench`
+//! passes the default run's closed loop), against the plan's FMI calls made
+//! in a plain loop; and what recording all of its outputs costs. The four
+//! cases run in turn, three rounds; each case's fastest counts. (Its own
+//! binary: the six-block chain's bench, a few nanoseconds per call, moves by
+//! several per cent with the code around it.)
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -15,23 +15,18 @@ use fmi::fmi2::instance::Common;
 
 mod timed;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-/// The default closed loop (experiments/systems/rhmpc-ecg-period-4-4.ssd),
-/// 5 s: long enough to weigh the stepping against loading and initializing,
-/// short enough that recording all of its ~1,500 outputs as CSV stays near
-/// 300 MB. Three rounds.
-const LOOP_SYSTEM: &str = "experiments/systems/rhmpc-ecg-period-4-4.ssd";
+/// 5 s: on the default closed loop long enough to weigh the stepping against
+/// loading and initializing, short enough that recording all of its ~1,500
+/// outputs as CSV stays near 300 MB. Three rounds.
 const LOOP_STOP: f64 = 5.0;
 const LOOP_ROUNDS: usize = 3;
 
-/// The default closed loop's FMI calls in a plain loop: the master's plan
+/// The system's FMI calls in a plain loop: the master's plan
 /// (its order, its batches, the outputs it reads when not recording)
 /// executed through the same components, with nothing else: no recording,
-/// no progress, no per-step bookkeeping beyond the published values. Loading, parameters and initialization as the
-/// master's run does them, and timed likewise.
+/// no progress, no per-step bookkeeping beyond the published values.
+/// Loading, parameters and initialization as the master's run does them,
+/// and timed likewise.
 fn direct_plan(path: &std::path::Path, stop: f64) -> (Duration, u64) {
     use armc_master::component::{Component, load_fmu};
     use armc_master::plan::{Op, Plan, Source};
@@ -144,16 +139,23 @@ fn direct_plan(path: &std::path::Path, stop: f64) -> (Duration, u64) {
     (start.elapsed(), n_steps)
 }
 
-/// The master on the default closed loop, recording nothing or everything.
-fn master_loop(record: Option<Format>) -> Duration {
-    timed::master_run(&root().join(LOOP_SYSTEM), Some(LOOP_STOP), record).0
+/// The master on the system, recording nothing or everything.
+fn master_loop(path: &std::path::Path, record: Option<Format>) -> Duration {
+    timed::master_run(path, Some(LOOP_STOP), record).0
 }
 
 fn main() {
     if std::env::args().any(|a| a == "--list") {
         return;
     }
-    let path = root().join(LOOP_SYSTEM);
+    // cargo bench adds its own flags (--bench); the system is the other one.
+    let Some(path) = std::env::args().skip(1).find(|a| !a.starts_with("--")) else {
+        eprintln!(
+            "loop_overhead: give the system, e.g. cargo bench --bench loop_overhead -- SYSTEM.ssd"
+        );
+        std::process::exit(2);
+    };
+    let path = PathBuf::from(path);
     let mut best = [Duration::MAX; 4];
     let mut steps = 0;
     for _ in 0..LOOP_ROUNDS {
@@ -161,9 +163,9 @@ fn main() {
         steps = n;
         let round = [
             d,
-            master_loop(None),
-            master_loop(Some(Format::Csv)),
-            master_loop(Some(Format::Parquet)),
+            master_loop(&path, None),
+            master_loop(&path, Some(Format::Csv)),
+            master_loop(&path, Some(Format::Parquet)),
         ];
         for (b, r) in best.iter_mut().zip(round) {
             *b = (*b).min(r);
@@ -171,7 +173,8 @@ fn main() {
     }
     let [d, m0, m1, m2] = best;
     println!(
-        "default closed loop ({LOOP_SYSTEM}, {LOOP_STOP} s, {steps} steps, 5 components; all ~1,500 outputs when recording):"
+        "{} ({LOOP_STOP} s, {steps} steps; all outputs when recording):",
+        path.display()
     );
     let us = |x: Duration| x.as_secs_f64() * 1e6 / steps as f64;
     println!(
