@@ -312,6 +312,11 @@ impl Recorder {
                 self.names.len()
             )));
         }
+        self.end_row()
+    }
+
+    /// A row is complete: hands the batch over when it is full.
+    fn end_row(&mut self) -> Result<(), MasterError> {
         if self.batch.len() >= self.batch_len {
             self.send_batch()?;
         }
@@ -327,10 +332,7 @@ impl Recorder {
         }
         self.batch.push(t);
         self.batch.extend(which.iter().map(|i| signals[*i]));
-        if self.batch.len() >= self.batch_len {
-            self.send_batch()?;
-        }
-        Ok(())
+        self.end_row()
     }
 
     /// Writes every row appended so far to disk, and waits until it is.
