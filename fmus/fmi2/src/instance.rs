@@ -339,9 +339,13 @@ impl<M: Model> Instance<M> {
         if vrs.is_empty() {
             return Ok(());
         }
-        // Check every reference before computing anything.
-        for vr in vrs {
-            lookup::<M, K>(*vr)?;
+        // Check every reference before computing anything: if the largest
+        // is known, all are (one pass without a branch per value).
+        let known = K::variables(M::description()).len();
+        if vrs.iter().fold(0, |m, vr| m.max(*vr)) as usize >= known {
+            for vr in vrs {
+                lookup::<M, K>(*vr)?;
+            }
         }
         self.update()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
@@ -368,16 +372,29 @@ impl<M: Model> Instance<M> {
             State::StepComplete => set_rules::WHILE_STEPPING,
             _ => set_rules::BEFORE_INITIALIZATION,
         };
-        let mut flags = 0u8;
-        for (vr, v) in vrs.iter().zip(input.iter()) {
-            let r = rules
-                .get(*vr as usize)
+        let rule = |vr: u32| {
+            rules
+                .get(vr as usize)
                 .copied()
-                .unwrap_or(set_rules::FULL_CHECK);
-            if r & (need | set_rules::FULL_CHECK) != need || !K::quick(v) {
-                self.check_set::<K>(*vr, v)?;
+                .unwrap_or(set_rules::FULL_CHECK)
+        };
+        let quick =
+            |r: u8, v: &K::In<'_>| r & (need | set_rules::FULL_CHECK) == need && K::quick(v);
+        // One pass without a branch per value decides whether all pass the
+        // quick check (the common case); if not, a second finds which fail.
+        let (all_quick, flags) =
+            vrs.iter()
+                .zip(input.iter())
+                .fold((true, 0u8), |(ok, f), (vr, v)| {
+                    let r = rule(*vr);
+                    (ok & quick(r, v), f | r)
+                });
+        if !all_quick {
+            for (vr, v) in vrs.iter().zip(input.iter()) {
+                if !quick(rule(*vr), v) {
+                    self.check_set::<K>(*vr, v)?;
+                }
             }
-            flags |= r;
         }
         let parameter_changed = flags & set_rules::PARAMETER != 0;
         // Every reference and value was checked above.

@@ -246,6 +246,13 @@ impl Beats {
     /// first beat), generating as needed; beat `k + 1` exists afterwards.
     pub fn index_at(&mut self, t: f64) -> Option<usize> {
         self.cover(t);
+        // Beats are made on demand, so `t` is mostly in the last interval
+        // (the last beat is after `t` once covered): the search's answer
+        // without the search.
+        let n = self.beats.len();
+        if n >= 2 && self.beats[n - 2].r_time <= t {
+            return Some(n - 2);
+        }
         let k = self.beats.partition_point(|b| b.r_time <= t);
         k.checked_sub(1)
     }
@@ -351,5 +358,20 @@ mod tests {
             "full compensatory pause: two RR"
         );
         assert_eq!((0..b.generated()).filter(|k| b.get(*k).ectopic).count(), 1);
+    }
+
+    #[test]
+    fn the_beat_at_a_time_is_the_last_at_or_before_it() {
+        // Against the definition (a search over every beat), at times both
+        // in the last interval (the shortcut) and behind it.
+        let rr = RrProcess::new(72.0, 4.0, 0.37, 0.5, &mut Rng::new(5));
+        let mut b = Beats::synthetic(rr, 0.05, vec![], Rng::new(6), 0.2);
+        let mut times: Vec<f64> = (0..4000).map(|k| 0.2 + k as f64 * 0.0025).collect();
+        times.extend((0..400).map(|k| 0.2 + k as f64 * 0.02));
+        for t in times {
+            let k = b.index_at(t).expect("after the first beat");
+            let last = (0..b.generated()).rfind(|j| b.get(*j).r_time <= t);
+            assert_eq!(Some(k), last, "t = {t}");
+        }
     }
 }

@@ -61,14 +61,35 @@ impl Waves {
 }
 
 fn wrap(x: f64) -> f64 {
+    const TAU: f64 = 2.0 * PI;
     // into (−π, π]
-    let y = (x + PI).rem_euclid(2.0 * PI) - PI;
+    let a = x + PI;
+    // a.rem_euclid(2π) without the division where a is within a turn of
+    // [0, 2π), as it is for a phase less a wave's angle: the same value to
+    // the bit (a − 2π is exact for a in [2π, 4π), Sterbenz's lemma; a + 2π
+    // is what rem_euclid adds for a in (−2π, 0)).
+    let r = if (0.0..TAU).contains(&a) {
+        a
+    } else if (TAU..2.0 * TAU).contains(&a) {
+        a - TAU
+    } else if (-TAU..0.0).contains(&a) {
+        a + TAU
+    } else {
+        a.rem_euclid(TAU)
+    };
+    let y = r - PI;
     if y == -PI { PI } else { y }
 }
 
 /// dz/dt at phase `theta` with the current beat's waves (`this`) and the next
 /// beat's (`next`, for P and Q late in the cycle).
 pub fn dz_dt(theta: f64, z: f64, z0: f64, this: &Waves, next: &Waves) -> f64 {
+    -waves(theta, this, next) - (z - z0)
+}
+
+/// The waves' part of dz/dt (negated) at phase `theta`: Σᵢ aᵢ Δθᵢ
+/// exp(−Δθᵢ² / 2bᵢ²), which does not depend on z.
+pub fn waves(theta: f64, this: &Waves, next: &Waves) -> f64 {
     let mut s = 0.0;
     for i in 0..5 {
         let w = if this.theta[i] < 0.0 && theta > PI {
@@ -79,7 +100,7 @@ pub fn dz_dt(theta: f64, z: f64, z0: f64, this: &Waves, next: &Waves) -> f64 {
         let d = wrap(theta - w.theta[i]);
         s += w.a[i] * d * (-d * d / (2.0 * w.b[i] * w.b[i])).exp();
     }
-    -s - (z - z0)
+    s
 }
 
 #[cfg(test)]
@@ -91,6 +112,21 @@ mod tests {
         let w = Waves::normal(60.0);
         assert!((w.theta[0] + 70.0 * PI / 180.0).abs() < 1e-12);
         assert_eq!(w.b, [0.25, 0.1, 0.1, 0.1, 0.4]);
+    }
+
+    #[test]
+    fn wrap_is_rem_euclid_to_the_bit() {
+        // The definition it shortcuts: (x + π).rem_euclid(2π) − π, with −π
+        // taken to π; over several turns either side, and the edges.
+        let reference = |x: f64| {
+            let y = (x + PI).rem_euclid(2.0 * PI) - PI;
+            if y == -PI { PI } else { y }
+        };
+        let mut xs: Vec<f64> = (-40_000..=40_000).map(|k| k as f64 * 4e-4 + 1e-7).collect();
+        xs.extend([-PI, PI, 3.0 * PI, -3.0 * PI, 5.0 * PI, 0.0, -0.0, 1e-300]);
+        for x in xs {
+            assert_eq!(wrap(x).to_bits(), reference(x).to_bits(), "x = {x}");
+        }
     }
 
     #[test]

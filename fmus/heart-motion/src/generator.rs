@@ -11,7 +11,7 @@ use std::collections::VecDeque;
 use std::f64::consts::PI;
 
 use crate::beats::{Beat, Beats, RrProcess};
-use crate::ecgsyn::{Waves, dz_dt};
+use crate::ecgsyn::{Waves, waves};
 use crate::interpolate::{Interpolation, interpolate};
 use crate::motion::MotionModel;
 use crate::rng::Rng;
@@ -367,7 +367,9 @@ impl Generator {
         let mut zz = z;
         for s in 0..substeps {
             let t = t0 + s as f64 * h;
-            let f = |g: &mut Generator, t: f64, z: f64| -> f64 {
+            // dz/dt = −waves(θ(t)) − (z − z0(t)): the part that depends on t
+            // once per time, so k2 and k3 (both at t + h/2) share it.
+            let drive = |g: &mut Generator, t: f64| -> (f64, f64) {
                 let (_, theta, b, n) = g
                     .phase(t)
                     .expect("beats cover every time after the warm-up start");
@@ -375,12 +377,17 @@ impl Generator {
                     if b.ectopic { &ventricular } else { &normal },
                     if n.ectopic { &ventricular } else { &normal },
                 );
-                dz_dt(theta, z, wander * (2.0 * PI * resp * t).sin(), this, next)
+                (
+                    waves(theta, this, next),
+                    wander * (2.0 * PI * resp * t).sin(),
+                )
             };
-            let k1 = f(self, t, zz);
-            let k2 = f(self, t + h / 2.0, zz + h / 2.0 * k1);
-            let k3 = f(self, t + h / 2.0, zz + h / 2.0 * k2);
-            let k4 = f(self, t + h, zz + h * k3);
+            let f = |(s, z0): (f64, f64), z: f64| -s - (z - z0);
+            let (start, mid) = (drive(self, t), drive(self, t + h / 2.0));
+            let k1 = f(start, zz);
+            let k2 = f(mid, zz + h / 2.0 * k1);
+            let k3 = f(mid, zz + h / 2.0 * k2);
+            let k4 = f(drive(self, t + h), zz + h * k3);
             zz += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
         }
         if let Ecg::Model { z, .. } = &mut self.ecg {
