@@ -236,20 +236,50 @@ enum StepKind {
 
 /// Published slots of one operation: a run of consecutive slots (a preview or
 /// an estimate over the horizon, connected in order) goes to and from the FMU
-/// without a copy.
+/// without a copy; other lists move run by run.
 #[derive(Clone)]
 enum Slots {
     /// `start..start + len`.
     Run(usize),
-    /// Anywhere.
-    Scattered(Box<[usize]>),
+    /// Anywhere: the runs of consecutive slots they are made of.
+    Scattered(Box<[SlotRun]>),
+}
+
+/// Values `at..at + len` of an operation's list are slots `slot..slot + len`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct SlotRun {
+    at: usize,
+    slot: usize,
+    len: usize,
+}
+
+impl SlotRun {
+    /// Copies `len` values from `from[from_at..]` to `to[to_at..]` (one
+    /// assignment for a single value, which is most runs).
+    #[inline(always)]
+    fn copy(from: &[f64], from_at: usize, to: &mut [f64], to_at: usize, len: usize) {
+        if len == 1 {
+            to[to_at] = from[from_at];
+        } else {
+            to[to_at..to_at + len].copy_from_slice(&from[from_at..from_at + len]);
+        }
+    }
 }
 
 impl Slots {
     fn new(slots: &[usize]) -> Slots {
         match slots.first() {
             Some(&s) if slots.iter().enumerate().all(|(i, o)| *o == s + i) => Slots::Run(s),
-            _ => Slots::Scattered(slots.into()),
+            _ => {
+                let mut runs: Vec<SlotRun> = Vec::new();
+                for (at, &slot) in slots.iter().enumerate() {
+                    match runs.last_mut() {
+                        Some(r) if r.slot + r.len == slot => r.len += 1,
+                        _ => runs.push(SlotRun { at, slot, len: 1 }),
+                    }
+                }
+                Slots::Scattered(runs.into())
+            }
         }
     }
 }
@@ -379,11 +409,10 @@ impl Run {
                     self.components[op.comp].set_reals(vrs, values, t)
                 }
                 Slots::Scattered(from) => {
-                    let values = &mut values[..from.len()];
-                    for (v, o) in values.iter_mut().zip(from.iter()) {
-                        *v = self.published[*o];
+                    for r in from.iter() {
+                        SlotRun::copy(&self.published, r.slot, values, r.at, r.len);
                     }
-                    self.components[op.comp].set_reals(vrs, values, t)
+                    self.components[op.comp].set_reals(vrs, &values[..vrs.len()], t)
                 }
             },
             StepKind::GetReal { vrs, to } => match to {
@@ -392,10 +421,9 @@ impl Run {
                     self.components[op.comp].get_reals(vrs, values, t)
                 }
                 Slots::Scattered(to) => {
-                    let values = &mut values[..vrs.len()];
-                    self.components[op.comp].get_reals(vrs, values, t)?;
-                    for (o, v) in to.iter().zip(values.iter()) {
-                        self.published[*o] = *v;
+                    self.components[op.comp].get_reals(vrs, &mut values[..vrs.len()], t)?;
+                    for r in to.iter() {
+                        SlotRun::copy(values, r.at, &mut self.published, r.slot, r.len);
                     }
                     Ok(())
                 }
@@ -944,12 +972,21 @@ mod tests {
     fn consecutive_slots_are_a_run_others_are_scattered() {
         assert!(matches!(Slots::new(&[7]), Slots::Run(7)));
         assert!(matches!(Slots::new(&[3, 4, 5, 6]), Slots::Run(3)));
-        for slots in [&[3, 5][..], &[4, 3], &[1, 2, 2]] {
+        let run = |at, slot, len| SlotRun { at, slot, len };
+        for (slots, runs) in [
+            (&[3, 5][..], vec![run(0, 3, 1), run(1, 5, 1)]),
+            (&[4, 3], vec![run(0, 4, 1), run(1, 3, 1)]),
+            (&[1, 2, 2], vec![run(0, 1, 2), run(2, 2, 1)]),
+            (
+                &[7, 8, 9, 2, 3, 20],
+                vec![run(0, 7, 3), run(3, 2, 2), run(5, 20, 1)],
+            ),
+        ] {
             match Slots::new(slots) {
-                Slots::Scattered(s) => assert_eq!(&*s, slots),
+                Slots::Scattered(s) => assert_eq!(&*s, &runs[..], "{slots:?}"),
                 Slots::Run(_) => panic!("{slots:?} is not a run"),
             }
         }
-        assert!(matches!(Slots::new(&[]), Slots::Scattered(_)));
+        assert!(matches!(Slots::new(&[]), Slots::Scattered(s) if s.is_empty()));
     }
 }

@@ -9,6 +9,7 @@ use crate::description::{Causality, ModelDescription, Variable};
 use crate::ffi::{FMI2_FALSE, FMI2_TRUE, Fmi2Boolean, Fmi2Integer, Status};
 use crate::logging::Logger;
 use crate::model::{Environment, Model, Phase, StepError};
+use crate::run_cache::RunCache;
 use crate::set_rules::{self, SetRules};
 use crate::state_bytes::{FORMAT_VERSION, MAGIC, StateError, StateReader, StateWriter};
 use crate::state_machine::{Function, State};
@@ -73,6 +74,8 @@ pub struct Instance<M: Model> {
     snapshots: BTreeMap<SnapshotHandle, Box<Snapshot<M>>>,
     /// What `fmi2Set*` checks, one byte per variable.
     rules: SetRules,
+    /// Real value-reference lists checked before (see [`RunCache`]).
+    real_runs: RunCache,
 }
 
 /// Tolerance for comparing communication points, as a fraction of the step.
@@ -164,6 +167,7 @@ impl<M: Model> Instance<M> {
             reconfigure: true,
             snapshots: BTreeMap::new(),
             rules: SetRules::of(description),
+            real_runs: RunCache::default(),
         })
     }
 
@@ -339,6 +343,16 @@ impl<M: Model> Instance<M> {
         if vrs.is_empty() {
             return Ok(());
         }
+        if K::CACHED
+            && let Some(i) = self.real_runs.find(GET_KEY, vrs)
+        {
+            // A list checked before: its runs copied at once.
+            self.update()?;
+            for r in self.real_runs.runs(i) {
+                K::get_run(&self.values, r.first, &mut out[r.start..r.start + r.len]);
+            }
+            return Ok(());
+        }
         // Check every reference before computing anything: if the largest
         // is known, all are (one pass without a branch per value).
         let known = K::variables(M::description()).len();
@@ -350,6 +364,9 @@ impl<M: Model> Instance<M> {
         self.update()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             *o = K::get(&self.values, *vr as usize);
+        }
+        if K::CACHED {
+            self.real_runs.insert(GET_KEY, vrs, 0);
         }
         Ok(())
     }
@@ -372,6 +389,19 @@ impl<M: Model> Instance<M> {
             State::StepComplete => set_rules::WHILE_STEPPING,
             _ => set_rules::BEFORE_INITIALIZATION,
         };
+        if K::CACHED
+            && let Some(i) = self.real_runs.find(need, vrs)
+            && input.iter().fold(true, |ok, v| ok & K::quick(v))
+        {
+            // A list checked before, every value passing the quick check:
+            // its runs stored at once.
+            for r in self.real_runs.runs(i) {
+                K::store_run(&mut self.values, r.first, &input[r.start..r.start + r.len]);
+            }
+            self.dirty = true;
+            self.reconfigure |= self.real_runs.flags(i) & set_rules::PARAMETER != 0;
+            return Ok(());
+        }
         let rule = |vr: u32| {
             rules
                 .get(vr as usize)
@@ -395,6 +425,8 @@ impl<M: Model> Instance<M> {
                     self.check_set::<K>(*vr, v)?;
                 }
             }
+        } else if K::CACHED {
+            self.real_runs.insert(need, vrs, flags);
         }
         let parameter_changed = flags & set_rules::PARAMETER != 0;
         // Every reference and value was checked above.
@@ -842,7 +874,24 @@ trait Kind {
     /// This type's part of the rules.
     fn rules(r: &SetRules) -> &[u8];
     fn store(values: &mut Values, i: usize, v: Self::Stored);
+    /// Whether this type's lists are remembered (see [`RunCache`]).
+    const CACHED: bool = false;
+    /// The values of `out.len()` consecutive known references from `first`.
+    fn get_run(values: &Values, first: usize, out: &mut [Self::C]) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = Self::get(values, first + k);
+        }
+    }
+    /// Stores checked values at consecutive references from `first`.
+    fn store_run(values: &mut Values, first: usize, input: &[Self::In<'_>]) {
+        for (k, v) in input.iter().enumerate() {
+            Self::store(values, first + k, Self::accepted(v));
+        }
+    }
 }
+
+/// The [`RunCache`] key of a get (a set's is the rule it needs, 1 or 2).
+const GET_KEY: u8 = 0x80;
 
 #[inline]
 fn check_range<T: PartialOrd + std::fmt::Display + Copy>(
@@ -902,6 +951,13 @@ impl Kind for RealKind {
     }
     fn store(values: &mut Values, i: usize, v: f64) {
         values.reals[i] = v;
+    }
+    const CACHED: bool = true;
+    fn get_run(values: &Values, first: usize, out: &mut [f64]) {
+        out.copy_from_slice(&values.reals[first..first + out.len()]);
+    }
+    fn store_run(values: &mut Values, first: usize, input: &[f64]) {
+        values.reals[first..first + input.len()].copy_from_slice(input);
     }
 }
 

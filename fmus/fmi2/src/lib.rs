@@ -19,6 +19,7 @@ pub mod logging;
 pub mod model;
 pub mod registry;
 pub mod rng;
+pub mod run_cache;
 pub mod sampling;
 pub mod set_rules;
 pub mod state_bytes;
