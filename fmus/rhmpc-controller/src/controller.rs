@@ -156,6 +156,26 @@ fn reference(inp: &Inputs<'_>, i: usize, w: f64, m: usize, follow_heart: bool) -
     w * (v + inp.breathing[i]) + (1.0 - w) * anchor
 }
 
+/// [`reference`] at m = 1, 2, … into `out` (m = k + 1 for `out[k]`), in one
+/// pass over the estimate that vectorises: the same values to the bit.
+fn fill_reference(out: &mut [f64], inp: &Inputs<'_>, i: usize, w: f64, follow_heart: bool) {
+    let yest = inp.y_est[i];
+    let last = yest.last().copied().unwrap_or(0.0);
+    let anchor = if follow_heart {
+        inp.heart[i]
+    } else {
+        inp.position[i]
+    };
+    let b = inp.breathing[i];
+    let blend = |v: f64| w * (v + b) + (1.0 - w) * anchor;
+    let given = yest.get(1..).unwrap_or(&[]);
+    let n = given.len().min(out.len());
+    for (r, v) in out[..n].iter_mut().zip(given) {
+        *r = blend(*v);
+    }
+    out[n..].fill(blend(last));
+}
+
 /// The controller of the three axes.
 #[derive(Clone, Debug)]
 pub struct Controller {
@@ -275,9 +295,7 @@ impl Controller {
                 LawState::Rhmpc(c) => {
                     // The reference over k + 1 … k + 1 + T: the inputs are
                     // relative to k, one sample earlier.
-                    for (m, r) in self.reference.iter_mut().enumerate() {
-                        *r = ref_at(m + 1);
-                    }
+                    fill_reference(&mut self.reference, inp, i, w, follow);
                     let u = c.control(x, &self.reference);
                     // Less the estimated input disturbance (0 without one).
                     (u.feedback - ax.observer.disturbance, u.feedforward)
@@ -370,6 +388,40 @@ impl Controller {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The reference filled in one pass is the reference point by point, to
+    /// the bit: beyond the estimate, short estimates, no estimate, both
+    /// anchors, weights between.
+    #[test]
+    fn the_filled_reference_is_the_pointwise_one() {
+        for len in [0, 1, 2, 7, 51, 60] {
+            let y: Vec<f64> = (0..len).map(|m| (m as f64 * 0.37).sin() * 3.1).collect();
+            let inp = Inputs {
+                position: [0.3, -1.7, 2.2],
+                y_est: [&y, &y[..len / 2], &y[..len.min(1)]],
+                breathing: [0.11, 2.5, -0.7],
+                heart: [1.9, -0.2, 0.05],
+                irregular: false,
+                confidence: 1.0,
+                sensor_fault: false,
+            };
+            for (w, follow) in [(1.0, false), (0.0, true), (0.37, false), (0.81, true)] {
+                for i in 0..3 {
+                    let mut out = vec![f64::NAN; 51];
+                    fill_reference(&mut out, &inp, i, w, follow);
+                    for (k, r) in out.iter().enumerate() {
+                        let expect = reference(&inp, i, w, k + 1, follow);
+                        assert_eq!(
+                            r.to_bits(),
+                            expect.to_bits(),
+                            "len {len} axis {i} m {}",
+                            k + 1
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     /// The estimator of horizon T gives y_est[0..=T]; the controller's
     /// reference over k + 1 .. k + 1 + T reads y_est[1..=T + 1], so its last

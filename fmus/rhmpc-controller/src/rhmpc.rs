@@ -235,7 +235,13 @@ impl Rhmpc {
             .map(|(w, y)| w * y)
             .sum();
         Control {
-            feedback: self.k0.dot(&x.transpose()),
+            // K₀ x̄ as nalgebra's dot of K₀ with x̄ᵀ sums it (from 0, in
+            // order: the same to the bit), without building x̄ᵀ each step.
+            feedback: self
+                .k0
+                .iter()
+                .zip(x.iter())
+                .fold(0.0, |acc, (k, x)| acc + k * x),
             feedforward,
         }
     }
@@ -447,6 +453,8 @@ mod tests {
                 let a = c.control(&x, &y);
                 let b = c.control_by_recursion(&x, &y, &mut c.scratch());
                 assert!((a.feedback - b.feedback).abs() <= 1e-12 * b.feedback.abs());
+                // The feedback is nalgebra's K₀ · x̄ᵀ to the bit.
+                assert_eq!(a.feedback.to_bits(), c.k0.dot(&x.transpose()).to_bits());
                 assert!(
                     (a.feedforward - b.feedforward).abs() <= 1e-12 * b.feedforward.abs(),
                     "axis {axis}, {terminal:?}: {} against {}",
