@@ -69,8 +69,6 @@ pub struct RhmpcControllerFmu {
     controller: Option<Controller>,
     start_time: f64,
     samples: u64,
-    /// The reference inputs of a step, per axis.
-    y_est: Vec<f64>,
 }
 
 /// The controller's settings from the parameter values.
@@ -135,10 +133,7 @@ impl Model for RhmpcControllerFmu {
     }
 
     fn instantiate(_env: &Environment) -> Result<Self, String> {
-        Ok(RhmpcControllerFmu {
-            y_est: vec![0.0; 3 * Y_EST],
-            ..Default::default()
-        })
+        Ok(RhmpcControllerFmu::default())
     }
 
     fn configure(&mut self, v: &Values, phase: Phase, time: f64) -> Result<(), String> {
@@ -186,10 +181,7 @@ impl Model for RhmpcControllerFmu {
         // point holds y_est[T] (beyond the slice, see `reference`) rather
         // than reading the 0 of an estimate it never makes.
         let used = (c.settings().horizon + 1).min(Y_EST);
-        for (i, r0) in YEST0.iter().enumerate() {
-            self.y_est[i * Y_EST..i * Y_EST + used].copy_from_slice(v.reals(*r0, used));
-        }
-        let axis = |i: usize| &self.y_est[i * Y_EST..i * Y_EST + used];
+        let axis = |i: usize| v.reals(YEST0[i], used);
         let inputs = Inputs {
             position,
             y_est: [axis(0), axis(1), axis(2)],
