@@ -281,7 +281,6 @@ impl Component {
     }
 
     /// Sets values of one type, converting from the master's f64 signals.
-    #[inline(always)]
     pub fn set_values(
         &mut self,
         ty: VarType,
@@ -312,7 +311,6 @@ impl Component {
     }
 
     /// Gets values of one type as f64 into `out` (same length as `vrs`).
-    #[inline(always)]
     pub fn get_values(
         &mut self,
         ty: VarType,

@@ -224,21 +224,13 @@ struct StepOp {
 
 #[derive(Clone)]
 enum StepKind {
-    /// Set Real, Integer or Boolean inputs from published outputs.
-    Set {
-        ty: VarType,
-        vrs: Box<[u32]>,
-        from: Slots,
-    },
-    /// Get Real, Integer or Boolean outputs into their published slots.
-    Get {
-        ty: VarType,
-        vrs: Box<[u32]>,
-        to: Slots,
-    },
+    /// Set Real inputs from published outputs.
+    SetReal { vrs: Box<[u32]>, from: Slots },
+    /// Get Real outputs into their published slots.
+    GetReal { vrs: Box<[u32]>, to: Slots },
     /// Step the component by `m` base steps.
     DoStep { m: u64 },
-    /// Any other operation (file sources).
+    /// Any other operation (file sources, Integer and Boolean signals).
     Other(Op),
 }
 
@@ -296,26 +288,28 @@ impl StepOp {
     fn new(op: &Op) -> StepOp {
         let kind = match op {
             Op::Set {
-                ty, vrs, sources, ..
-            } if *ty != VarType::String
-                && sources.iter().all(|s| matches!(s, Source::Output(_))) =>
-            {
-                StepKind::Set {
-                    ty: *ty,
-                    vrs: vrs.as_slice().into(),
-                    from: Slots::new(
-                        &sources
-                            .iter()
-                            .filter_map(|s| match s {
-                                Source::Output(o) => Some(*o),
-                                Source::File(_) => None,
-                            })
-                            .collect::<Vec<_>>(),
-                    ),
-                }
-            }
-            Op::Get { ty, vrs, slots, .. } if *ty != VarType::String => StepKind::Get {
-                ty: *ty,
+                ty: VarType::Real,
+                vrs,
+                sources,
+                ..
+            } if sources.iter().all(|s| matches!(s, Source::Output(_))) => StepKind::SetReal {
+                vrs: vrs.as_slice().into(),
+                from: Slots::new(
+                    &sources
+                        .iter()
+                        .filter_map(|s| match s {
+                            Source::Output(o) => Some(*o),
+                            Source::File(_) => None,
+                        })
+                        .collect::<Vec<_>>(),
+                ),
+            },
+            Op::Get {
+                ty: VarType::Real,
+                vrs,
+                slots,
+                ..
+            } => StepKind::GetReal {
                 vrs: vrs.as_slice().into(),
                 to: Slots::new(slots),
             },
@@ -331,7 +325,7 @@ impl StepOp {
     /// Values it moves.
     fn len(&self) -> usize {
         match &self.kind {
-            StepKind::Set { vrs, .. } | StepKind::Get { vrs, .. } => vrs.len(),
+            StepKind::SetReal { vrs, .. } | StepKind::GetReal { vrs, .. } => vrs.len(),
             StepKind::DoStep { .. } | StepKind::Other(_) => 0,
         }
     }
@@ -409,25 +403,25 @@ impl Run {
         }
         let t = t + op.after * h;
         match &op.kind {
-            StepKind::Set { ty, vrs, from } => match from {
+            StepKind::SetReal { vrs, from } => match from {
                 Slots::Run(s) => {
                     let values = &self.published[*s..*s + vrs.len()];
-                    self.components[op.comp].set_values(*ty, vrs, values, t)
+                    self.components[op.comp].set_reals(vrs, values, t)
                 }
                 Slots::Scattered(from) => {
                     for r in from.iter() {
                         SlotRun::copy(&self.published, r.slot, values, r.at, r.len);
                     }
-                    self.components[op.comp].set_values(*ty, vrs, &values[..vrs.len()], t)
+                    self.components[op.comp].set_reals(vrs, &values[..vrs.len()], t)
                 }
             },
-            StepKind::Get { ty, vrs, to } => match to {
+            StepKind::GetReal { vrs, to } => match to {
                 Slots::Run(s) => {
                     let values = &mut self.published[*s..*s + vrs.len()];
-                    self.components[op.comp].get_values(*ty, vrs, values, t)
+                    self.components[op.comp].get_reals(vrs, values, t)
                 }
                 Slots::Scattered(to) => {
-                    self.components[op.comp].get_values(*ty, vrs, &mut values[..vrs.len()], t)?;
+                    self.components[op.comp].get_reals(vrs, &mut values[..vrs.len()], t)?;
                     for r in to.iter() {
                         SlotRun::copy(values, r.at, &mut self.published, r.slot, r.len);
                     }
