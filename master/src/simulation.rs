@@ -228,9 +228,21 @@ enum StepKind {
     SetReal { vrs: Box<[u32]>, from: Slots },
     /// Get Real outputs into their published slots.
     GetReal { vrs: Box<[u32]>, to: Slots },
+    /// Set Integer or Boolean inputs from published outputs (converted).
+    SetInts {
+        ty: VarType,
+        vrs: Box<[u32]>,
+        from: Slots,
+    },
+    /// Get Integer or Boolean outputs into their published slots (as f64).
+    GetInts {
+        ty: VarType,
+        vrs: Box<[u32]>,
+        to: Slots,
+    },
     /// Step the component by `m` base steps.
     DoStep { m: u64 },
-    /// Any other operation (file sources, Integer and Boolean signals).
+    /// Any other operation (file sources).
     Other(Op),
 }
 
@@ -288,13 +300,12 @@ impl StepOp {
     fn new(op: &Op) -> StepOp {
         let kind = match op {
             Op::Set {
-                ty: VarType::Real,
-                vrs,
-                sources,
-                ..
-            } if sources.iter().all(|s| matches!(s, Source::Output(_))) => StepKind::SetReal {
-                vrs: vrs.as_slice().into(),
-                from: Slots::new(
+                ty, vrs, sources, ..
+            } if *ty != VarType::String
+                && sources.iter().all(|s| matches!(s, Source::Output(_))) =>
+            {
+                let vrs: Box<[u32]> = vrs.as_slice().into();
+                let from = Slots::new(
                     &sources
                         .iter()
                         .filter_map(|s| match s {
@@ -302,17 +313,19 @@ impl StepOp {
                             Source::File(_) => None,
                         })
                         .collect::<Vec<_>>(),
-                ),
-            },
-            Op::Get {
-                ty: VarType::Real,
-                vrs,
-                slots,
-                ..
-            } => StepKind::GetReal {
-                vrs: vrs.as_slice().into(),
-                to: Slots::new(slots),
-            },
+                );
+                match ty {
+                    VarType::Real => StepKind::SetReal { vrs, from },
+                    ty => StepKind::SetInts { ty: *ty, vrs, from },
+                }
+            }
+            Op::Get { ty, vrs, slots, .. } if *ty != VarType::String => {
+                let (vrs, to): (Box<[u32]>, _) = (vrs.as_slice().into(), Slots::new(slots));
+                match ty {
+                    VarType::Real => StepKind::GetReal { vrs, to },
+                    ty => StepKind::GetInts { ty: *ty, vrs, to },
+                }
+            }
             op => StepKind::Other(op.clone()),
         };
         StepOp {
@@ -325,7 +338,10 @@ impl StepOp {
     /// Values it moves.
     fn len(&self) -> usize {
         match &self.kind {
-            StepKind::SetReal { vrs, .. } | StepKind::GetReal { vrs, .. } => vrs.len(),
+            StepKind::SetReal { vrs, .. }
+            | StepKind::GetReal { vrs, .. }
+            | StepKind::SetInts { vrs, .. }
+            | StepKind::GetInts { vrs, .. } => vrs.len(),
             StepKind::DoStep { .. } | StepKind::Other(_) => 0,
         }
     }
@@ -388,6 +404,62 @@ impl Run {
         }
     }
 
+    /// Sets `vrs` of component `comp` from the published slots `from`
+    /// (`values` the buffer for a list that is not one run).
+    #[inline(always)]
+    fn set_from(
+        &mut self,
+        comp: usize,
+        vrs: &[u32],
+        from: &Slots,
+        values: &mut [f64],
+        t: f64,
+        set: impl FnOnce(&mut Component, &[u32], &[f64], f64) -> Result<(), MasterError>,
+    ) -> Result<(), MasterError> {
+        match from {
+            Slots::Run(s) => set(
+                &mut self.components[comp],
+                vrs,
+                &self.published[*s..*s + vrs.len()],
+                t,
+            ),
+            Slots::Scattered(from) => {
+                for r in from.iter() {
+                    SlotRun::copy(&self.published, r.slot, values, r.at, r.len);
+                }
+                set(&mut self.components[comp], vrs, &values[..vrs.len()], t)
+            }
+        }
+    }
+
+    /// Gets `vrs` of component `comp` into the published slots `to`.
+    #[inline(always)]
+    fn get_into(
+        &mut self,
+        comp: usize,
+        vrs: &[u32],
+        to: &Slots,
+        values: &mut [f64],
+        t: f64,
+        get: impl FnOnce(&mut Component, &[u32], &mut [f64], f64) -> Result<(), MasterError>,
+    ) -> Result<(), MasterError> {
+        match to {
+            Slots::Run(s) => get(
+                &mut self.components[comp],
+                vrs,
+                &mut self.published[*s..*s + vrs.len()],
+                t,
+            ),
+            Slots::Scattered(to) => {
+                get(&mut self.components[comp], vrs, &mut values[..vrs.len()], t)?;
+                for r in to.iter() {
+                    SlotRun::copy(values, r.at, &mut self.published, r.slot, r.len);
+                }
+                Ok(())
+            }
+        }
+    }
+
     /// One operation of a communication point. `values` holds at least
     /// [`StepOp::len`] values (sized once: no capacity checks per call).
     #[inline(always)]
@@ -403,31 +475,22 @@ impl Run {
         }
         let t = t + op.after * h;
         match &op.kind {
-            StepKind::SetReal { vrs, from } => match from {
-                Slots::Run(s) => {
-                    let values = &self.published[*s..*s + vrs.len()];
-                    self.components[op.comp].set_reals(vrs, values, t)
-                }
-                Slots::Scattered(from) => {
-                    for r in from.iter() {
-                        SlotRun::copy(&self.published, r.slot, values, r.at, r.len);
-                    }
-                    self.components[op.comp].set_reals(vrs, &values[..vrs.len()], t)
-                }
-            },
-            StepKind::GetReal { vrs, to } => match to {
-                Slots::Run(s) => {
-                    let values = &mut self.published[*s..*s + vrs.len()];
-                    self.components[op.comp].get_reals(vrs, values, t)
-                }
-                Slots::Scattered(to) => {
-                    self.components[op.comp].get_reals(vrs, &mut values[..vrs.len()], t)?;
-                    for r in to.iter() {
-                        SlotRun::copy(values, r.at, &mut self.published, r.slot, r.len);
-                    }
-                    Ok(())
-                }
-            },
+            StepKind::SetReal { vrs, from } => {
+                self.set_from(op.comp, vrs, from, values, t, Component::set_reals)
+            }
+            StepKind::GetReal { vrs, to } => {
+                self.get_into(op.comp, vrs, to, values, t, Component::get_reals)
+            }
+            StepKind::SetInts { ty, vrs, from } => {
+                self.set_from(op.comp, vrs, from, values, t, |c, vrs, v, t| {
+                    c.set_values(*ty, vrs, v, t)
+                })
+            }
+            StepKind::GetInts { ty, vrs, to } => {
+                self.get_into(op.comp, vrs, to, values, t, |c, vrs, v, t| {
+                    c.get_values(*ty, vrs, v, t)
+                })
+            }
             StepKind::DoStep { .. } => Ok(()),
             StepKind::Other(op) => self.execute(op, t),
         }
