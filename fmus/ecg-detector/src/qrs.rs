@@ -85,6 +85,19 @@ pub struct Settings {
     /// grid 0.7-0.9 / 0.2-0.4 / 1.5-3.0, as the most false beats removed less
     /// beats lost there, without a net loss on MIT-BIH DS1's clean records.
     pub noise_spike: f64,
+    /// In noise an early small candidate ([`SPIKE`]) must clear the threshold
+    /// by a margin that grows with the noise: it is a QRS only above
+    /// thr · (1 + noise_margin · (noise ratio − [`NOISE_FLOOR`])⁺) (0: off).
+    /// In clean ECG the noise ratio stays under the floor and nothing changes;
+    /// noise peaks between beats clear the threshold narrowly (by 1.0-1.6
+    /// times on the noise set below, where the small early beats of clean
+    /// MIT-BIH DS1 clear it by 1.3-3.1 times at noise ratios under 0.05).
+    /// Chosen on the same noise set as `noise_spike` (MIT-BIH 101, 106, 112,
+    /// 115, 122; muscle and electrode, 18/12/6 dB, seed 2; not 118 or 119)
+    /// from the grid 2, 3, 4, 6, 8, 12, 16, 24, as the most false beats
+    /// removed less beats lost there, without a net loss on DS1's clean
+    /// records.
+    pub noise_margin: f64,
 }
 
 /// Noise ratios up to this are clean ECG (MIT-BIH DS1's clean stretches stay
@@ -157,6 +170,7 @@ impl Default for Settings {
             noise_gain: 0.0,
             noise_t_reach: 0.9,
             noise_spike: 1.8,
+            noise_margin: 16.0,
         }
     }
 }
@@ -356,7 +370,9 @@ impl QrsDetector {
         let spk = self
             .spk
             .min(LEVEL_CAP * self.fmax.front().map_or(f64::MAX, |x| x.1));
-        let noise = self.s.noise_gain * (self.noise_ratio() - NOISE_FLOOR).max(0.0);
+        // How far the noise ratio is above clean ECG's.
+        let excess = (self.noise_ratio() - NOISE_FLOOR).max(0.0);
+        let noise = self.s.noise_gain * excess;
         let mut thr = self.npk + (self.s.threshold + noise).min(0.9) * (spk - self.npk);
         // Overdue: a beat was probably missed, the level may have dropped
         // (Pan-Tompkins' second threshold, applied forward only).
@@ -392,12 +408,15 @@ impl QrsDetector {
                     let early_beat = self.rr_mean.is_some_and(|rr| dt >= EARLY_BEAT.0 * rr)
                         && slope >= EARLY_BEAT.1 * s_last
                         && peak >= EARLY_BEAT.2 * thr;
-                    let spike = self.s.noise_spike > 0.0
-                        && self.rr_mean.is_some_and(|rr| dt < SPIKE.0 * rr)
-                        && mean(&self.recent).is_some_and(|m| peak < SPIKE.1 * m)
+                    let small_early = self.rr_mean.is_some_and(|rr| dt < SPIKE.0 * rr)
+                        && mean(&self.recent).is_some_and(|m| peak < SPIKE.1 * m);
+                    let spike = small_early
+                        && self.s.noise_spike > 0.0
                         && mean(&self.recent_fine)
                             .is_some_and(|m| self.candidate_fine > self.s.noise_spike * m);
-                    dt >= self.s.refractory && (!t_wave || early_beat) && !spike
+                    // thr · (1 + noise_margin · (noise ratio − NOISE_FLOOR)⁺)
+                    let in_noise = small_early && peak < thr * (1.0 + self.s.noise_margin * excess);
+                    dt >= self.s.refractory && (!t_wave || early_beat) && !spike && !in_noise
                 }
                 None => true,
             };
@@ -691,8 +710,8 @@ mod tests {
 
     /// The regular test train in seeded noise from 5 s on, white noise
     /// low-passed at about 30 Hz (muscle-like) of `level` mV RMS: (false,
-    /// missed) detections after 6 s, with the T window's noise reach `reach`.
-    fn in_noise(reach: f64, level: f64) -> (usize, usize) {
+    /// missed) detections after 6 s, with the settings `s`.
+    fn in_noise(s: Settings, level: f64) -> (usize, usize) {
         let fs = 360.0;
         let (x, beats) = crate::test_signal::beat_train(fs, 60.0, 0.83);
         let mut rng = armc_fmi2::rng::Rng::new(11);
@@ -711,10 +730,6 @@ mod tests {
                 }
             })
             .collect();
-        let s = Settings {
-            noise_t_reach: reach,
-            ..Settings::default()
-        };
         let found = peaks(fs, s, &noisy);
         let near = |t: f64, set: &[f64]| set.iter().any(|b| (b - t).abs() <= 0.15);
         let after = |t: &&f64| **t >= 6.0 && **t <= 59.0;
@@ -738,8 +753,13 @@ mod tests {
         // more (the train's beats come at 1 RR and are steep). Measured at
         // 0.3 mV: 25 false, 3 missed without; 22 and 3 with.
         let level = 0.3;
-        let (f0, m0) = in_noise(0.0, level);
-        let (f9, m9) = in_noise(0.9, level);
+        let reach = |noise_t_reach| Settings {
+            noise_t_reach,
+            noise_margin: 0.0,
+            ..Settings::default()
+        };
+        let (f0, m0) = in_noise(reach(0.0), level);
+        let (f9, m9) = in_noise(reach(0.9), level);
         assert!(f0 > 0, "no false beats to remove at this level: {f0}");
         assert!(f9 < f0, "false beats {f0} without, {f9} with the reach");
         assert!(m9 <= m0 + 1, "missed {m0} without, {m9} with the reach");
@@ -786,5 +806,23 @@ mod tests {
         assert_eq!(extras_found(true, Settings::default().noise_spike), 0);
         assert_eq!(extras_found(false, 0.0), 20);
         assert_eq!(extras_found(false, Settings::default().noise_spike), 20);
+    }
+
+    #[test]
+    fn in_noise_a_small_early_candidate_needs_a_margin_over_the_threshold() {
+        // Noise peaks between beats clear the threshold narrowly; with the
+        // margin fewer of them pass, and no beat of the train (all at 1 RR,
+        // none small or early) is lost. Measured at 0.2 mV: 5 false, 0
+        // missed without; 1 and 0 with (at 0.25 mV 14 / 1 and 11 / 1).
+        let level = 0.2;
+        let margin = |noise_margin| Settings {
+            noise_margin,
+            ..Settings::default()
+        };
+        let (f0, m0) = in_noise(margin(0.0), level);
+        let (f1, m1) = in_noise(Settings::default(), level);
+        assert!(f0 > 0, "no false beats to remove at this level: {f0}");
+        assert!(f1 < f0, "false beats {f0} without, {f1} with the margin");
+        assert!(m1 <= m0, "missed {m0} without, {m1} with the margin");
     }
 }
