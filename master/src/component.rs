@@ -84,6 +84,9 @@ pub struct Component {
     watch: Option<(Arc<Watch>, usize)>,
     /// Integer and Boolean values on their way (no allocation per call).
     ints: Vec<i32>,
+    /// Neither watched nor profiled: a call is the call and its status (one
+    /// flag for the stepping loop to test instead of two options).
+    plain: bool,
 }
 
 impl Component {
@@ -117,12 +120,14 @@ impl Component {
             fatal: false,
             watch: None,
             ints: Vec::new(),
+            plain: !profile,
         })
     }
 
     /// Marks every call of this component, the `index`-th of its system, on `watch`.
     pub fn set_watch(&mut self, watch: Arc<Watch>, index: usize) {
         self.watch = Some((watch, index));
+        self.plain = false;
     }
 
     /// Drops the component without calling its FMU again: the instance is not
@@ -140,7 +145,7 @@ impl Component {
         t: f64,
         f: impl FnOnce(&mut InstanceCS) -> Result<T, Fmi2Error>,
     ) -> Result<T, MasterError> {
-        if self.watch.is_none() && self.profile.is_none() {
+        if self.plain {
             // The stepping loop's path: the call and its status, nothing else.
             return match f(&mut self.inst) {
                 Ok(v) => Ok(v),
@@ -247,7 +252,7 @@ impl Component {
     /// and unprofiled, the FMU is called with no closure in between.
     #[inline(always)]
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64], t: f64) -> Result<(), MasterError> {
-        if self.watch.is_some() || self.profile.is_some() {
+        if !self.plain {
             return self.call("fmi2SetReal", t, |i| i.set_real(vrs, values).map(drop));
         }
         match self.inst.set_real(vrs, values) {
@@ -259,7 +264,7 @@ impl Component {
     /// Gets Real outputs into `out` (same length as `vrs`).
     #[inline(always)]
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), MasterError> {
-        if self.watch.is_some() || self.profile.is_some() {
+        if !self.plain {
             return self.call("fmi2GetReal", t, |i| i.get_real(vrs, out).map(drop));
         }
         match self.inst.get_real(vrs, out) {
@@ -271,7 +276,7 @@ impl Component {
     /// Steps from `t` by `h`.
     #[inline(always)]
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), MasterError> {
-        if self.watch.is_some() || self.profile.is_some() {
+        if !self.plain {
             return self.call("fmi2DoStep", t, |i| i.do_step(t, h, true).map(drop));
         }
         match self.inst.do_step(t, h, true) {

@@ -162,7 +162,14 @@ pub struct Recorder {
 pub fn format_value(v: f64, s: &mut String) {
     let mut buffer = zmij::Buffer::new();
     let text = buffer.format(v);
-    match text.split_once('e') {
+    // The exponent, if any, is the last letter: a byte search from the end
+    // (`split_once` on a char went through the general pattern searcher,
+    // as long as the formatting itself).
+    match text
+        .bytes()
+        .rposition(|b| b == b'e')
+        .map(|i| (&text[..i], &text[i + 1..]))
+    {
         Some((mantissa, exponent)) => {
             s.push_str(mantissa.strip_suffix(".0").unwrap_or(mantissa));
             s.push('e');
@@ -287,6 +294,7 @@ impl Recorder {
         tx.send(m).map_err(|_| self.error("gone"))
     }
 
+    #[inline(never)]
     fn send_batch(&mut self) -> Result<(), MasterError> {
         if self.batch.is_empty() {
             return Ok(());
@@ -325,7 +333,7 @@ impl Recorder {
 
     /// Appends the row of time `t` whose values are `signals[i]` for each
     /// `i` of `which` (the stepping loop's way: no iterator, no division).
-    #[inline]
+    #[inline(always)]
     pub fn row_of(&mut self, t: f64, signals: &[f64], which: &[usize]) -> Result<(), MasterError> {
         if which.len() != self.names.len() {
             return self.row(t, which.iter().map(|i| signals[*i]));

@@ -23,7 +23,7 @@ use crate::fmu_log;
 use crate::plan::{FileTarget, Mode, Op, Plan, Source};
 use crate::results::{Format, Recorder, SignalStats};
 use crate::ssp::{ComponentSpec, SystemSpec};
-use crate::watchdog::Shared;
+use crate::watchdog::{Rows, Shared};
 
 /// `component.variable=value`.
 #[derive(Clone, Debug, PartialEq)]
@@ -216,14 +216,18 @@ struct Pending {
 struct StepOp {
     /// The component called.
     comp: usize,
-    /// Base steps after the communication point that the values belong to
-    /// (1 for outputs read after a step; named in errors).
-    after: f64,
+    /// The values belong to the end of the step (outputs read after it):
+    /// errors name that time.
+    after: bool,
     kind: StepKind,
 }
 
 #[derive(Clone)]
 enum StepKind {
+    /// Set one Real input from a published output (most connections).
+    SetReal1 { vr: u32, slot: usize },
+    /// Get one Real output into its published slot.
+    GetReal1 { vr: u32, slot: usize },
     /// Set Real inputs from published outputs.
     SetReal { vrs: Box<[u32]>, from: Slots },
     /// Get Real outputs into their published slots.
@@ -240,10 +244,11 @@ enum StepKind {
         vrs: Box<[u32]>,
         to: Slots,
     },
-    /// Step the component by `m` base steps.
-    DoStep { m: u64 },
-    /// Any other operation (file sources).
-    Other(Op),
+    /// Step the component by `hc` (s).
+    DoStep { hc: f64 },
+    /// Any other operation (file sources; boxed, so that the kinds above
+    /// are told apart by a plain tag).
+    Other(Box<Op>),
 }
 
 /// Published slots of one operation: a run of consecutive slots (a preview or
@@ -314,23 +319,29 @@ impl StepOp {
                         })
                         .collect::<Vec<_>>(),
                 );
-                match ty {
-                    VarType::Real => StepKind::SetReal { vrs, from },
-                    ty => StepKind::SetInts { ty: *ty, vrs, from },
+                match (ty, &*vrs, &from) {
+                    (VarType::Real, &[vr], Slots::Run(slot)) => {
+                        StepKind::SetReal1 { vr, slot: *slot }
+                    }
+                    (VarType::Real, ..) => StepKind::SetReal { vrs, from },
+                    (ty, ..) => StepKind::SetInts { ty: *ty, vrs, from },
                 }
             }
             Op::Get { ty, vrs, slots, .. } if *ty != VarType::String => {
                 let (vrs, to): (Box<[u32]>, _) = (vrs.as_slice().into(), Slots::new(slots));
-                match ty {
-                    VarType::Real => StepKind::GetReal { vrs, to },
-                    ty => StepKind::GetInts { ty: *ty, vrs, to },
+                match (ty, &*vrs, &to) {
+                    (VarType::Real, &[vr], Slots::Run(slot)) => {
+                        StepKind::GetReal1 { vr, slot: *slot }
+                    }
+                    (VarType::Real, ..) => StepKind::GetReal { vrs, to },
+                    (ty, ..) => StepKind::GetInts { ty: *ty, vrs, to },
                 }
             }
-            op => StepKind::Other(op.clone()),
+            op => StepKind::Other(Box::new(op.clone())),
         };
         StepOp {
             comp: op.comp(),
-            after: 0.0,
+            after: false,
             kind,
         }
     }
@@ -342,6 +353,7 @@ impl StepOp {
             | StepKind::GetReal { vrs, .. }
             | StepKind::SetInts { vrs, .. }
             | StepKind::GetInts { vrs, .. } => vrs.len(),
+            StepKind::SetReal1 { .. } | StepKind::GetReal1 { .. } => 1,
             StepKind::DoStep { .. } | StepKind::Other(_) => 0,
         }
     }
@@ -460,21 +472,32 @@ impl Run {
         }
     }
 
-    /// One operation of a communication point. `values` holds at least
-    /// [`StepOp::len`] values (sized once: no capacity checks per call).
+    /// One operation of the communication point `t`, whose step ends at
+    /// `t_end`. `values` holds at least [`StepOp::len`] values (sized once:
+    /// no capacity checks per call).
     #[inline(always)]
     fn step_op(
         &mut self,
         op: &StepOp,
         values: &mut [f64],
         t: f64,
-        h: f64,
+        t_end: f64,
     ) -> Result<(), MasterError> {
-        if let StepKind::DoStep { m } = op.kind {
-            return self.components[op.comp].do_step(t, m as f64 * h);
+        if let StepKind::DoStep { hc } = op.kind {
+            return self.components[op.comp].do_step(t, hc);
         }
-        let t = t + op.after * h;
+        let t = if op.after { t_end } else { t };
         match &op.kind {
+            StepKind::SetReal1 { vr, slot } => {
+                let v = self.published[*slot];
+                self.components[op.comp].set_reals(std::slice::from_ref(vr), &[v], t)
+            }
+            StepKind::GetReal1 { vr, slot } => {
+                let mut v = [0.0];
+                self.components[op.comp].get_reals(std::slice::from_ref(vr), &mut v, t)?;
+                self.published[*slot] = v[0];
+                Ok(())
+            }
             StepKind::SetReal { vrs, from } => {
                 self.set_from(op.comp, vrs, from, values, t, Component::set_reals)
             }
@@ -865,6 +888,29 @@ fn run_inner(
     result
 }
 
+/// Writes the row of step `n` (time `t`) if one is due: every
+/// `record_every` steps from the first, and at the last step `n_steps`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn record_row(
+    rows: &mut Rows<'_>,
+    next_row: &mut u64,
+    n: u64,
+    n_steps: u64,
+    record_every: u64,
+    t: f64,
+    run: &Run,
+    recorded: &[usize],
+) -> Result<(), MasterError> {
+    if n == *next_row || n == n_steps {
+        rows.row(t, &run.published, recorded)?;
+        if n == *next_row {
+            *next_row = n + record_every;
+        }
+    }
+    Ok(())
+}
+
 #[allow(clippy::too_many_arguments)]
 fn simulate(
     run: &mut Run,
@@ -951,11 +997,11 @@ fn simulate(
         .flat_map(|comp| {
             let step = StepOp {
                 comp,
-                after: 0.0,
-                kind: StepKind::DoStep { m: 1 },
+                after: false,
+                kind: StepKind::DoStep { hc: h },
             };
             let reads = after_step[comp].iter().cloned().map(|mut op| {
-                op.after = 1.0;
+                op.after = true;
                 op
             });
             std::iter::once(step).chain(reads)
@@ -974,9 +1020,36 @@ fn simulate(
     let mut due = vec![true; factors.len()];
     let mut next_row = 0u64;
     let mut rows = shared.rows();
-    for n in 0..=n_steps {
-        let t = t0 + n as f64 * h;
-        if multi_rate {
+    if !multi_rate {
+        // Single-rate: every operation at every step, no test of which are due.
+        for n in 0..=n_steps {
+            let t = t0 + n as f64 * h;
+            for op in &step_ops {
+                run.step_op(op, &mut values, t, t)?;
+            }
+            record_row(
+                &mut rows,
+                &mut next_row,
+                n,
+                n_steps,
+                record_every,
+                t,
+                run,
+                recorded,
+            )?;
+            if n == n_steps {
+                break;
+            }
+            let t_end = t + h;
+            for op in &steps {
+                run.step_op(op, &mut values, t, t_end)?;
+            }
+            shared.set_steps(n + 1);
+            progress.tick(n);
+        }
+    } else {
+        for n in 0..=n_steps {
+            let t = t0 + n as f64 * h;
             for ((d, next), &m) in due.iter_mut().zip(&mut next_due).zip(&factors) {
                 *d = n == *next;
                 if *d {
@@ -984,41 +1057,40 @@ fn simulate(
                 }
             }
             run.release(n);
-        }
-        for op in &step_ops {
-            if due[op.comp] {
-                run.step_op(op, &mut values, t, h)?;
-            }
-        }
-        if n == next_row || n == n_steps {
-            rows.row(t, &run.published, recorded)?;
-            if n == next_row {
-                next_row = n + record_every;
-            }
-        }
-        if n == n_steps {
-            break;
-        }
-        if !multi_rate {
-            for op in &steps {
-                run.step_op(op, &mut values, t, h)?;
-            }
-        }
-        for (ci, &m) in factors.iter().enumerate() {
-            if multi_rate && due[ci] && n + m <= n_steps {
-                let hc = m as f64 * h;
-                run.components[ci].do_step(t, hc)?;
-                if m == 1 {
-                    for op in &after_step[ci] {
-                        run.step_op(op, &mut values, t + hc, h)?;
-                    }
-                } else {
-                    run.hold_after_step(ci, n + m, t + hc)?;
+            for op in &step_ops {
+                if due[op.comp] {
+                    run.step_op(op, &mut values, t, t)?;
                 }
             }
+            record_row(
+                &mut rows,
+                &mut next_row,
+                n,
+                n_steps,
+                record_every,
+                t,
+                run,
+                recorded,
+            )?;
+            if n == n_steps {
+                break;
+            }
+            for (ci, &m) in factors.iter().enumerate() {
+                if due[ci] && n + m <= n_steps {
+                    let hc = m as f64 * h;
+                    run.components[ci].do_step(t, hc)?;
+                    if m == 1 {
+                        for op in &after_step[ci] {
+                            run.step_op(op, &mut values, t + hc, t + hc)?;
+                        }
+                    } else {
+                        run.hold_after_step(ci, n + m, t + hc)?;
+                    }
+                }
+            }
+            shared.set_steps(n + 1);
+            progress.tick(n);
         }
-        shared.set_steps(n + 1);
-        progress.tick(n);
     }
     progress.finish();
     for c in &mut run.components {

@@ -78,7 +78,7 @@ pub struct Rows<'a> {
 impl Rows<'_> {
     /// Appends the row of `signals[i]` for each `i` of `which` (see
     /// [`Shared::row`] and [`Recorder::row_of`]).
-    #[inline]
+    #[inline(always)]
     pub fn row(&mut self, t: f64, signals: &[f64], which: &[usize]) -> Result<(), MasterError> {
         match &mut self.held {
             Some(held) => match held.as_mut() {
