@@ -23,7 +23,7 @@ use crate::fmu_log;
 use crate::plan::{FileTarget, Mode, Op, Plan, Source};
 use crate::results::{Format, Recorder, SignalStats};
 use crate::ssp::{ComponentSpec, SystemSpec};
-use crate::watchdog::{Rows, Shared};
+use crate::watchdog::Shared;
 
 /// `component.variable=value`.
 #[derive(Clone, Debug, PartialEq)]
@@ -888,27 +888,25 @@ fn run_inner(
     result
 }
 
-/// Writes the row of step `n` (time `t`) if one is due: every
-/// `record_every` steps from the first, and at the last step `n_steps`.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn record_row(
-    rows: &mut Rows<'_>,
-    next_row: &mut u64,
-    n: u64,
-    n_steps: u64,
-    record_every: u64,
-    t: f64,
-    run: &Run,
-    recorded: &[usize],
-) -> Result<(), MasterError> {
-    if n == *next_row || n == n_steps {
-        rows.row(t, &run.published, recorded)?;
-        if n == *next_row {
-            *next_row = n + record_every;
+/// When rows are written: every `every` base steps from the first, and at
+/// the last step `last`.
+struct RowSchedule {
+    next: u64,
+    every: u64,
+    last: u64,
+}
+
+impl RowSchedule {
+    /// Whether step `n` writes a row (the steps come in order).
+    #[inline(always)]
+    fn due(&mut self, n: u64) -> bool {
+        if n == self.next {
+            self.next = n + self.every;
+            true
+        } else {
+            n == self.last
         }
     }
-    Ok(())
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -1018,7 +1016,11 @@ fn simulate(
     // and step cost more than the master's other work on small models.
     let mut next_due = vec![0u64; factors.len()];
     let mut due = vec![true; factors.len()];
-    let mut next_row = 0u64;
+    let mut schedule = RowSchedule {
+        next: 0,
+        every: record_every,
+        last: n_steps,
+    };
     let mut rows = shared.rows();
     if !multi_rate {
         // Single-rate: every operation at every step, no test of which are due.
@@ -1027,16 +1029,9 @@ fn simulate(
             for op in &step_ops {
                 run.step_op(op, &mut values, t, t)?;
             }
-            record_row(
-                &mut rows,
-                &mut next_row,
-                n,
-                n_steps,
-                record_every,
-                t,
-                run,
-                recorded,
-            )?;
+            if schedule.due(n) {
+                rows.row(t, &run.published, recorded)?;
+            }
             if n == n_steps {
                 break;
             }
@@ -1062,16 +1057,9 @@ fn simulate(
                     run.step_op(op, &mut values, t, t)?;
                 }
             }
-            record_row(
-                &mut rows,
-                &mut next_row,
-                n,
-                n_steps,
-                record_every,
-                t,
-                run,
-                recorded,
-            )?;
+            if schedule.due(n) {
+                rows.row(t, &run.published, recorded)?;
+            }
             if n == n_steps {
                 break;
             }
