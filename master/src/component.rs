@@ -75,8 +75,8 @@ pub struct Component {
     pub fmu: Rc<LoadedFmu>,
     /// Communicates every `step_factor` base steps.
     pub step_factor: u64,
-    /// Time in FMI calls, when profiling.
-    pub profile: Option<Profile>,
+    /// Time in FMI calls, when profiling ([`Component::profile`]).
+    profile: Option<Profile>,
     /// The FMU returned fmi2Fatal: FMI 2.0 allows no further call to any of
     /// its instances, `fmi2FreeInstance` included (see [`Component::abandon`]).
     pub fatal: bool,
@@ -122,6 +122,11 @@ impl Component {
             ints: Vec::new(),
             plain: !profile,
         })
+    }
+
+    /// Time in FMI calls so far, when profiling.
+    pub fn profile(&self) -> Option<Profile> {
+        self.profile
     }
 
     /// Marks every call of this component, the `index`-th of its system, on `watch`.

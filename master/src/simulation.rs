@@ -868,7 +868,7 @@ fn run_inner(
         record_every,
     );
     for (c, out) in run.components.iter().zip(components_out.iter_mut()) {
-        if let Some(p) = c.profile {
+        if let Some(p) = c.profile() {
             out.fmi_time_s = Some(p.time.as_secs_f64());
             out.fmi_calls = Some(p.calls);
         }

@@ -148,12 +148,19 @@ pub struct Inputs<'a> {
 fn reference(inp: &Inputs<'_>, i: usize, w: f64, m: usize, follow_heart: bool) -> f64 {
     let yest = inp.y_est[i];
     let v = yest.get(m).or(yest.last()).copied().unwrap_or(0.0);
+    blend(inp, i, w, follow_heart)(v)
+}
+
+/// r = w (v + b) + (1 − w) a of axis `i` for a heartbeat value v (see
+/// [`reference`]).
+fn blend(inp: &Inputs<'_>, i: usize, w: f64, follow_heart: bool) -> impl Fn(f64) -> f64 {
     let anchor = if follow_heart {
         inp.heart[i]
     } else {
         inp.position[i]
     };
-    w * (v + inp.breathing[i]) + (1.0 - w) * anchor
+    let b = inp.breathing[i];
+    move |v| w * (v + b) + (1.0 - w) * anchor
 }
 
 /// [`reference`] at m = 1, 2, … into `out` (m = k + 1 for `out[k]`), in one
@@ -161,13 +168,7 @@ fn reference(inp: &Inputs<'_>, i: usize, w: f64, m: usize, follow_heart: bool) -
 fn fill_reference(out: &mut [f64], inp: &Inputs<'_>, i: usize, w: f64, follow_heart: bool) {
     let yest = inp.y_est[i];
     let last = yest.last().copied().unwrap_or(0.0);
-    let anchor = if follow_heart {
-        inp.heart[i]
-    } else {
-        inp.position[i]
-    };
-    let b = inp.breathing[i];
-    let blend = |v: f64| w * (v + b) + (1.0 - w) * anchor;
+    let blend = blend(inp, i, w, follow_heart);
     let given = yest.get(1..).unwrap_or(&[]);
     let n = given.len().min(out.len());
     for (r, v) in out[..n].iter_mut().zip(given) {
