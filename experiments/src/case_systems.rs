@@ -4,7 +4,6 @@
 //! case also opens in another tool (OMSimulator) with the same values.
 
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::{Component, Path, PathBuf};
 
 use armc_fmi2_xml::{VarType, escape};
@@ -146,31 +145,55 @@ pub fn write(
         let new = format!("source=\"{}\"", relative(dir, &c.source)?.display());
         text = text.replace(&old, &new);
     }
-    // The parameters, per component.
-    let mut per: BTreeMap<String, String> = BTreeMap::new();
+    // The parameters, per component: one binding a variable (SSP does not say
+    // which of two wins, so tools may differ), the case's value replacing the
+    // base system's.
+    let mut per: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
     for s in sets {
         let a = Assignment::parse(s).map_err(err)?;
         let ty = types
             .get(&(a.component.clone(), a.variable.clone()))
             .ok_or_else(|| format!("{s}: no type"))?;
-        let line = per.entry(a.component.clone()).or_default();
-        let _ = writeln!(
-            line,
-            "                  <ssv:Parameter name=\"{}\"><ssv:{} value=\"{}\"/></ssv:Parameter>",
+        let line = format!(
+            "                  <ssv:Parameter name=\"{}\"><ssv:{} value=\"{}\"/></ssv:Parameter>\n",
             escape(&a.variable),
             ty.name(),
             escape(&a.value)
         );
+        let bindings = per.entry(a.component.clone()).or_default();
+        bindings.retain(|(v, _)| *v != a.variable);
+        bindings.push((a.variable, line));
     }
-    for (comp, lines) in per {
+    for (comp, bindings) in per {
         let open = format!("<ssd:Component name=\"{comp}\"");
-        let start = text
-            .find(&open)
-            .ok_or_else(|| format!("{}: no component {comp}", base.path.display()))?;
-        let end = start
-            + text[start..]
-                .find("</ssd:Component>")
-                .ok_or_else(|| format!("{}: component {comp} not closed", base.path.display()))?;
+        let find_component = |text: &str| -> Result<(usize, usize), String> {
+            let start = text
+                .find(&open)
+                .ok_or_else(|| format!("{}: no component {comp}", base.path.display()))?;
+            let end = start
+                + text[start..].find("</ssd:Component>").ok_or_else(|| {
+                    format!("{}: component {comp} not closed", base.path.display())
+                })?;
+            Ok((start, end))
+        };
+        let mut lines = String::new();
+        for (var, line) in bindings {
+            let (start, end) = find_component(&text)?;
+            let bound = format!("<ssv:Parameter name=\"{}\">", escape(&var));
+            match text[start..end].find(&bound) {
+                // The base system binds it: its line is replaced.
+                Some(i) => {
+                    let at = text[..start + i].rfind('\n').map_or(start + i, |n| n + 1);
+                    let to = at + text[at..].find('\n').map_or(text.len() - at, |n| n + 1);
+                    text.replace_range(at..to, &line);
+                }
+                None => lines.push_str(&line),
+            }
+        }
+        if lines.is_empty() {
+            continue;
+        }
+        let (start, end) = find_component(&text)?;
         let element = &text[start..end];
         let (at, insert) = match element.find("</ssv:Parameters>") {
             // At the start of the closing tag's line.
@@ -236,6 +259,60 @@ mod tests {
             })
         );
         assert_eq!(Connection::parse("  <ssd:Connector name=\"a\"/>\n"), None);
+    }
+
+    /// A parameter the base system binds is bound once, to the case's value
+    /// (rhmpc-ecg-period-4-4.ssd bound previewLength 200 and then 0).
+    #[test]
+    fn a_case_parameter_replaces_the_base_binding_of_the_same_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let base_path = dir.path().join("base.ssd");
+        let base_text = "<ssd:SystemStructureDescription xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
+                         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" name=\"base\" version=\"1.0\" description=\"d\">
+  <ssd:System name=\"root\">
+    <ssd:Elements>
+      <ssd:Component name=\"heart\" source=\"H.fmu\">
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version=\"1.0\" name=\"parameters\">
+                <ssv:Parameters>
+                  <ssv:Parameter name=\"previewLength\"><ssv:Integer value=\"200\"/></ssv:Parameter>
+                  <ssv:Parameter name=\"seed\"><ssv:Integer value=\"1\"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+";
+        std::fs::write(&base_path, base_text).unwrap();
+        let base = armc_master::load(&base_path).unwrap();
+        let sets = vec![
+            "heart.previewLength=0".to_owned(),
+            "heart.rate=1.5".to_owned(),
+            "heart.rate=2".to_owned(),
+        ];
+        let mut types = BTreeMap::new();
+        types.insert(("heart".into(), "previewLength".into()), VarType::Integer);
+        types.insert(("heart".into(), "rate".into()), VarType::Real);
+        let out = write(&base, "case", &sets, &types, |_| true, dir.path()).unwrap();
+        let text = std::fs::read_to_string(&out).unwrap();
+        assert_eq!(text.matches("name=\"previewLength\"").count(), 1, "{text}");
+        assert!(text.contains("<ssv:Parameter name=\"previewLength\"><ssv:Integer value=\"0\"/>"));
+        assert_eq!(text.matches("name=\"rate\"").count(), 1, "{text}");
+        assert!(text.contains("<ssv:Parameter name=\"rate\"><ssv:Real value=\"2\"/>"));
+        assert!(text.contains("name=\"seed\"><ssv:Integer value=\"1\"/>"));
+        let again = armc_master::load(&out).unwrap();
+        let names: Vec<&str> = again.components[0]
+            .parameters
+            .iter()
+            .map(|(n, _)| n.as_str())
+            .collect();
+        assert_eq!(names, ["previewLength", "seed", "rate"]);
     }
 
     #[test]

@@ -13,6 +13,7 @@ pub mod error;
 pub mod file_inputs;
 pub mod fmu_log;
 pub mod info;
+pub mod pack;
 pub mod parallel;
 pub mod parquet_results;
 pub mod plan;

@@ -13,7 +13,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 #[command(
     name = "armc",
     version,
-    about = "Co-simulation master for FMI 2.0 Co-Simulation FMUs described by SSP 1.0 systems"
+    about = "Co-simulation master for FMI 2.0 Co-Simulation FMUs: SSP 1.0 systems or a bare FMU"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -28,7 +28,9 @@ enum ModeArg {
 
 #[derive(Args)]
 struct Common {
-    /// The system: an .ssp archive, an .ssd file, or a directory with SystemStructure.ssd
+    /// The system: an .ssp archive, an .ssd file, a directory with
+    /// SystemStructure.ssd, or a bare .fmu (its variables named without a
+    /// component in --set, --input and --record)
     system: PathBuf,
     /// Stop time (s); default: the system's DefaultExperiment
     #[arg(long)]
@@ -88,6 +90,14 @@ enum Command {
         #[arg(long, default_value = "out/sweep")]
         out: PathBuf,
     },
+    /// Pack a system and every file it references into one .ssp archive
+    Pack {
+        /// The system: an .ssd file or a directory with SystemStructure.ssd
+        system: PathBuf,
+        /// The archive to write
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Print a summary of an FMU's model description
     Info {
         /// The .fmu file
@@ -106,16 +116,32 @@ enum Command {
     },
 }
 
-fn options(c: &Common, out: PathBuf) -> Result<RunOptions, MasterError> {
+/// For a bare FMU, `var=…` names the one component's variable: `Model.var=…`.
+fn qualify(system: &ssp::SystemSpec, names: &[String]) -> Vec<String> {
+    match system.components.as_slice() {
+        [only] if system.path.extension().is_some_and(|e| e == "fmu") => names
+            .iter()
+            .map(|n| {
+                if n.starts_with(&format!("{}.", only.name)) {
+                    n.clone()
+                } else {
+                    format!("{}.{n}", only.name)
+                }
+            })
+            .collect(),
+        _ => names.to_vec(),
+    }
+}
+
+fn options(c: &Common, system: &ssp::SystemSpec, out: PathBuf) -> Result<RunOptions, MasterError> {
     let mut o = RunOptions::new(out);
     o.stop_time = c.stop_time;
     o.step = c.step;
-    o.inputs = c
-        .inputs
+    o.inputs = qualify(system, &c.inputs)
         .iter()
         .map(|s| Assignment::parse(s))
         .collect::<Result<_, _>>()?;
-    o.record = (!c.record.is_empty()).then(|| c.record.clone());
+    o.record = (!c.record.is_empty()).then(|| qualify(system, &c.record));
     o.output_interval = c.output_interval;
     o.format = c.format;
     o.mode = match c.mode {
@@ -148,8 +174,8 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             profile,
         } => {
             let system = ssp::load(&common.system)?;
-            let mut o = options(&common, out.clone())?;
-            o.sets = sets
+            let mut o = options(&common, &system, out.clone())?;
+            o.sets = qualify(&system, &sets)
                 .iter()
                 .map(|s| Assignment::parse(s))
                 .collect::<Result<_, _>>()?;
@@ -189,7 +215,7 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             out,
         } => {
             let system = ssp::load(&common.system)?;
-            let o = options(&common, out.clone())?;
+            let o = options(&common, &system, out.clone())?;
             let axes: Vec<Axis> = sets
                 .iter()
                 .map(|s| Axis::parse(s))
@@ -205,6 +231,17 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             } else {
                 ExitCode::from(3)
             })
+        }
+        Command::Pack { system, out } => {
+            let packed = armc_master::pack::pack(&system, &out)?;
+            for (name, from) in &packed.entries {
+                match from {
+                    Some(f) => println!("{name} <- {}", f.display()),
+                    None => println!("{name}"),
+                }
+            }
+            println!("{}", packed.path.display());
+            Ok(ExitCode::SUCCESS)
         }
         Command::Info { fmu } => {
             print!("{}", info::info(&fmu)?);

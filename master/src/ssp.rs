@@ -4,11 +4,19 @@
 //!
 //! Read: components, their connectors, connections, parameter bindings (inline
 //! `ParameterValues` and `.ssv` files, on components and on the system),
-//! `DefaultExperiment` start/stop, and the fixed step from an annotation: our
-//! own (`type="org.armc-fmi"`, `<armc:Master stepSize=…>`) or OMSimulator's
-//! (`type="org.openmodelica"`, `oms:FixedStepMaster/@stepSize`), so one file runs
-//! in both. A component's `<armc:Component stepFactor="m"/>` annotation makes it
-//! communicate every m base steps.
+//! `DefaultExperiment` start/stop, and the fixed step from an annotation:
+//! OMSimulator's (`type="org.openmodelica"`, `oms:FixedStepMaster/@stepSize`
+//! on the system), libcosim's (`type="com.opensimulationplatform"`,
+//! `osp:FixedStepAlgorithm/@baseStepSize` on the DefaultExperiment) or our own
+//! (`type="org.armc-fmi"`, `<armc:Master stepSize=…>`); where several are
+//! given they must agree. A component communicates every m base steps by our
+//! `<armc:Component stepFactor="m"/>` or libcosim's
+//! `<osp:StepSizeHint value="m·h"/>` (a whole multiple of the base step h).
+//!
+//! The systems we write carry the OMSimulator annotation as the system's
+//! first (OMSimulator reads only the first), the libcosim one on the
+//! DefaultExperiment, and step sizes of components as `osp:StepSizeHint`, so
+//! each file opens unchanged in `armc`, OMSimulator and libcosim.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -21,6 +29,8 @@ use crate::error::MasterError;
 pub const ARMC_ANNOTATION: &str = "org.armc-fmi";
 /// OMSimulator's annotation type.
 pub const OMS_ANNOTATION: &str = "org.openmodelica";
+/// libcosim's (the Open Simulation Platform's) annotation type.
+pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
 
 /// A parameter value as written, with its SSV type.
 #[derive(Clone, Debug, PartialEq)]
@@ -82,9 +92,12 @@ fn sys_err(path: &Path, message: impl Into<String>) -> MasterError {
     MasterError::system(format!("{}: {}", path.display(), message.into()))
 }
 
-/// Reads the system at `path`: `.ssp`, `.ssd` or a directory with
-/// `SystemStructure.ssd`.
+/// Reads the system at `path`: `.ssp`, `.ssd`, a directory with
+/// `SystemStructure.ssd`, or a bare `.fmu` (see [`single_fmu`]).
 pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
+    if path.extension().is_some_and(|e| e == "fmu") {
+        return single_fmu(path);
+    }
     if path.is_dir() {
         let ssd = path.join("SystemStructure.ssd");
         return read_ssd(&ssd, None);
@@ -122,6 +135,39 @@ pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
             "a system is an .ssp archive, an .ssd file or a directory holding SystemStructure.ssd",
         )),
     }
+}
+
+/// A bare FMU as a system of one component, named after the model, with no
+/// connections, as fmpy and OMSimulator run one: start, stop and step from
+/// its `DefaultExperiment` (the step may be missing: give `--step`).
+pub fn single_fmu(path: &Path) -> Result<SystemSpec, MasterError> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| sys_err(path, e.to_string()))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| sys_err(path, format!("not a zip archive: {e}")))?;
+    let mut text = String::new();
+    zip.by_name("modelDescription.xml")
+        .map_err(|e| sys_err(path, format!("no modelDescription.xml at the root: {e}")))?
+        .read_to_string(&mut text)
+        .map_err(|e| sys_err(path, format!("modelDescription.xml: {e}")))?;
+    let md = armc_fmi2_xml::ModelDescription::parse_fmi(&text)
+        .map_err(|e| sys_err(path, format!("modelDescription.xml: {e}")))?;
+    let de = md.default_experiment.clone().unwrap_or_default();
+    Ok(SystemSpec {
+        name: md.model_name.clone(),
+        path: path.to_owned(),
+        components: vec![ComponentSpec {
+            name: md.model_name.clone(),
+            source: path.to_owned(),
+            step_factor: 1,
+            parameters: Vec::new(),
+        }],
+        connections: Vec::new(),
+        start_time: de.start_time.unwrap_or(0.0),
+        stop_time: de.stop_time,
+        step: de.step_size,
+        _unpacked: None,
+    })
 }
 
 fn parse_f64(e: Element, attr: &str, path: &Path) -> Result<Option<f64>, MasterError> {
@@ -174,25 +220,47 @@ fn read_ssd(
         .child_local("System")
         .ok_or_else(|| sys_err(ssd, "no <ssd:System>"))?;
 
-    let mut step = None;
+    // The base step, from every annotation that gives one: they must agree.
+    let mut steps: Vec<(f64, &str)> = Vec::new();
     for a in annotations(system, ARMC_ANNOTATION) {
         for m in a.descendants_local("Master") {
-            step = parse_f64(m, "stepSize", ssd)?.or(step);
+            steps.extend(parse_f64(m, "stepSize", ssd)?.map(|h| (h, "armc:Master/@stepSize")));
         }
     }
-    if step.is_none() {
-        for a in annotations(system, OMS_ANNOTATION) {
-            for m in a.descendants_local("FixedStepMaster") {
-                step = parse_f64(m, "stepSize", ssd)?.or(step);
+    for a in annotations(system, OMS_ANNOTATION) {
+        for m in a.descendants_local("FixedStepMaster") {
+            steps.extend(
+                parse_f64(m, "stepSize", ssd)?.map(|h| (h, "oms:FixedStepMaster/@stepSize")),
+            );
+        }
+    }
+    for de in root.children_local("DefaultExperiment") {
+        for a in annotations(de, OSP_ANNOTATION) {
+            for m in a.descendants_local("FixedStepAlgorithm") {
+                steps.extend(
+                    parse_f64(m, "baseStepSize", ssd)?
+                        .map(|h| (h, "osp:FixedStepAlgorithm/@baseStepSize")),
+                );
             }
         }
     }
+    if let Some((h, by)) = steps.first()
+        && let Some((other, other_by)) = steps.iter().find(|(g, _)| g != h)
+    {
+        return Err(sys_err(
+            ssd,
+            format!(
+                "the base step is given twice and differently: {by} {h} s, {other_by} {other} s"
+            ),
+        ));
+    }
+    let step = steps.first().map(|(h, _)| *h);
 
     let mut components = Vec::new();
     if let Some(elements) = system.child_local("Elements") {
         for el in elements.children() {
             match el.local_name() {
-                "Component" => components.push(read_component(el, &base, ssd)?),
+                "Component" => components.push(read_component(el, &base, ssd, step)?),
                 "System" => {
                     return Err(sys_err(
                         ssd,
@@ -293,7 +361,12 @@ fn read_ssd(
     })
 }
 
-fn read_component(el: Element, base: &Path, ssd: &Path) -> Result<ComponentSpec, MasterError> {
+fn read_component(
+    el: Element,
+    base: &Path,
+    ssd: &Path,
+    step: Option<f64>,
+) -> Result<ComponentSpec, MasterError> {
     let name = el
         .attr("name")
         .ok_or_else(|| {
@@ -331,6 +404,33 @@ fn read_component(el: Element, base: &Path, ssd: &Path) -> Result<ComponentSpec,
                     .filter(|m| *m >= 1)
                     .ok_or_else(|| sys_err(ssd, format!("line {}: component '{name}': stepFactor '{f}' is not a positive integer", c.line())))?;
             }
+        }
+    }
+    for a in annotations(el, OSP_ANNOTATION) {
+        for c in a.descendants_local("StepSizeHint") {
+            let Some(hint) = parse_f64(c, "value", ssd)? else {
+                continue;
+            };
+            let h = step.ok_or_else(|| {
+                sys_err(
+                    ssd,
+                    format!(
+                        "line {}: component '{name}': an osp:StepSizeHint needs the system's base step (an oms:FixedStepMaster or osp:FixedStepAlgorithm annotation)",
+                        c.line()
+                    ),
+                )
+            })?;
+            let m = (hint / h).round();
+            if !(m >= 1.0 && (hint - m * h).abs() <= 1e-9 * hint && m < 1e15) {
+                return Err(sys_err(
+                    ssd,
+                    format!(
+                        "line {}: component '{name}': osp:StepSizeHint {hint} s is not a whole multiple of the base step {h} s",
+                        c.line()
+                    ),
+                ));
+            }
+            step_factor = m as u64;
         }
     }
     let mut parameters = Vec::new();
@@ -532,6 +632,57 @@ mod tests {
                 .unwrap_err()
                 .to_string()
                 .contains("not <ssv:ParameterSet>")
+        );
+    }
+
+    /// libcosim's annotations: the base step on the DefaultExperiment and a
+    /// component's step as a StepSizeHint in seconds (0.004 s = 4 x 1 ms).
+    #[test]
+    fn reads_libcosim_s_step_and_step_size_hint() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("osp.ssd");
+        let text = SSD
+            .replace(
+                r#"<ssc:Annotation type="org.armc-fmi"><armc:Component stepFactor="4"/></ssc:Annotation>"#,
+                r#"<ssc:Annotation type="com.opensimulationplatform"><osp:StepSizeHint value="0.004"/></ssc:Annotation>"#,
+            )
+            .replace(
+                r#"<ssd:DefaultExperiment startTime="0" stopTime="2"/>"#,
+                r#"<ssd:DefaultExperiment startTime="0" stopTime="2"><ssd:Annotations><ssc:Annotation type="com.opensimulationplatform"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/></osp:Algorithm></ssc:Annotation></ssd:Annotations></ssd:DefaultExperiment>"#,
+            )
+            .replace(
+                r#"xmlns:armc="https://armc-fmi.invalid/ssp""#,
+                r#"xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations""#,
+            );
+        std::fs::write(&p, &text).unwrap();
+        let s = load(&p).unwrap();
+        assert_eq!((s.step, s.components[0].step_factor), (Some(0.001), 4));
+        // Without the OMSimulator annotation the libcosim one alone gives the step.
+        let start = text
+            .find("<ssd:Annotations><ssc:Annotation type=\"org.openmodelica\"")
+            .unwrap();
+        let end =
+            text[start..].find("</ssd:Annotations>").unwrap() + start + "</ssd:Annotations>".len();
+        std::fs::write(&p, format!("{}{}", &text[..start], &text[end..])).unwrap();
+        assert_eq!(load(&p).unwrap().step, Some(0.001));
+        // A hint that is no whole multiple of the step is named.
+        std::fs::write(&p, text.replace("value=\"0.004\"", "value=\"0.0045\"")).unwrap();
+        let e = load(&p).unwrap_err().to_string();
+        assert!(
+            e.contains("0.0045 s is not a whole multiple of the base step 0.001 s"),
+            "{e}"
+        );
+        // Two annotations that disagree on the step are refused, naming both.
+        std::fs::write(
+            &p,
+            text.replace("baseStepSize=\"0.001\"", "baseStepSize=\"0.002\""),
+        )
+        .unwrap();
+        let e = load(&p).unwrap_err().to_string();
+        assert!(
+            e.contains("oms:FixedStepMaster/@stepSize 0.001 s")
+                && e.contains("osp:FixedStepAlgorithm/@baseStepSize 0.002 s"),
+            "{e}"
         );
     }
 

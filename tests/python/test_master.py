@@ -24,26 +24,26 @@ NS = {
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
     "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
-    "armc": "urn:armc-fmi:ssp:1",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
 }
 TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 
 
 def read_system(path):
     root = etree.parse(str(path)).getroot()
+    step = float(root.find("ssd:System/ssd:Annotations/ssc:Annotation/oms:Annotations/oms:SimulationInformation/"
+                           "oms:FixedStepMaster", NS).get("stepSize"))
     comps = []
     for c in root.findall("ssd:System/ssd:Elements/ssd:Component", NS):
         params = {p.get("name"): float(p.find("ssv:Real", NS).get("value")) for p in c.findall(".//ssv:Parameter", NS)}
-        f = c.find(".//armc:Component", NS)
+        # A component's rate: libcosim's StepSizeHint, a whole multiple of the step.
+        hint = c.find("ssd:Annotations/ssc:Annotation/osp:StepSizeHint", NS)
         comps.append(dict(name=c.get("name"), source=path.parent / c.get("source"), params=params,
-                          factor=int(f.get("stepFactor")) if f is not None else 1))
+                          factor=round(float(hint.get("value")) / step) if hint is not None else 1))
     conns = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
              for c in root.findall("ssd:System/ssd:Connections/ssd:Connection", NS)]
-    step = root.find(".//oms:FixedStepMaster", NS)
-    if step is None:
-        step = root.find(".//armc:Master", NS)
     stop = float(root.find("ssd:DefaultExperiment", NS).get("stopTime"))
-    return comps, conns, float(step.get("stepSize")), stop
+    return comps, conns, step, stop
 
 
 def python_master(path):

@@ -8,7 +8,8 @@ from pyssp_standard.ssd import SSD
 
 from conftest import ROOT
 
-SYSTEMS = sorted((ROOT / "tests" / "systems").glob("*.ssd")) + sorted((ROOT / "systems").glob("**/*.ssd"))
+SYSTEMS = sorted((ROOT / "tests" / "systems").glob("*.ssd")) + sorted((ROOT / "systems").glob("**/*.ssd")) \
+    + sorted((ROOT / "experiments" / "systems").glob("*.ssd"))
 
 
 @pytest.mark.parametrize("path", SYSTEMS, ids=lambda p: p.name)

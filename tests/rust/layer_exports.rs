@@ -463,3 +463,161 @@ fn serialised_state_carries_every_type() {
         fmi2FreeInstance(c);
     }
 }
+
+/// The state-machine state of `c`, read from the log of a call that is
+/// never allowed (`fmi2CancelStep` names the state it was refused in).
+fn probe_state(c: Fmi2Component, name: &str) -> String {
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2CancelStep(c) }, ERROR);
+    let lines = log_capture::lines_of(name);
+    let line = lines
+        .iter()
+        .rev()
+        .map(|l| l.message.clone())
+        .find(|m| m.contains("fmi2CancelStep"))
+        .expect("fmi2CancelStep logged why it was refused");
+    let from = line.find("in state ").expect("the state is named") + "in state ".len();
+    line[from..]
+        .split(|ch: char| !ch.is_alphanumeric())
+        .next()
+        .unwrap()
+        .to_owned()
+}
+
+/// A fresh instance named `name`, driven into the state-machine state `state`.
+fn instance_in(state: &str, name: &str, cb: &Fmi2CallbackFunctions) -> Fmi2Component {
+    let c = instantiate(name, cb);
+    // SAFETY: a live instance.
+    unsafe {
+        match state {
+            "Instantiated" => {}
+            "InitializationMode" => {
+                assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+                assert_eq!(fmi2EnterInitializationMode(c), OK);
+            }
+            "StepComplete" => initialise(c),
+            "StepFailed" => {
+                assert_eq!(fmi2SetInteger(c, &DISCARD_AT.0, 1, &1), OK);
+                initialise(c);
+                assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), 2, "fmi2Discard");
+            }
+            "Terminated" => {
+                initialise(c);
+                assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), OK);
+                assert_eq!(fmi2Terminate(c), OK);
+            }
+            "Error" => {
+                assert_eq!(fmi2SetInteger(c, &PANIC_AT.0, 1, &1), OK);
+                initialise(c);
+                assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), ERROR);
+            }
+            other => panic!("no such state {other}"),
+        }
+    }
+    assert_eq!(probe_state(c, name), state);
+    c
+}
+
+const EVERY_STATE: [&str; 6] = [
+    "Instantiated",
+    "InitializationMode",
+    "StepComplete",
+    "StepFailed",
+    "Terminated",
+    "Error",
+];
+
+/// FMI 2.0's state table (section 4.2.4) allows fmi2GetFMUstate,
+/// fmi2SetFMUstate, fmi2FreeFMUstate, fmi2SerializedFMUstateSize,
+/// fmi2SerializeFMUstate and fmi2DeSerializeFMUstate in every state an
+/// instance can be in: each function is called in each state, and a state
+/// saved in one comes back, values and state-machine state, in another.
+#[test]
+fn fmu_state_functions_work_in_every_state_fmi_2_allows() {
+    let cb = callbacks();
+    for state in EVERY_STATE {
+        let name = format!("every-{state}");
+        let c = instance_in(state, &name, &cb);
+        // SAFETY: a live instance and valid buffers.
+        unsafe {
+            // fmi2GetFMUstate: a new state, then the same one updated.
+            let mut s = ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut s), OK, "{state}: get");
+            let first = s;
+            assert_eq!(fmi2GetFMUstate(c, &mut s), OK, "{state}: update");
+            assert_eq!(s, first, "{state}: updated in place");
+            // fmi2SerializedFMUstateSize, fmi2SerializeFMUstate.
+            let mut size = 0;
+            assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), OK, "{state}");
+            let mut buf = vec![0 as c_char; size];
+            assert_eq!(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size), OK);
+            // fmi2DeSerializeFMUstate, fmi2SetFMUstate: the state comes back.
+            let mut restored = ptr::null_mut();
+            assert_eq!(
+                fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut restored),
+                OK,
+                "{state}: deserialize"
+            );
+            assert_eq!(fmi2SetFMUstate(c, restored), OK, "{state}: set");
+            assert_eq!(probe_state(c, &name), state);
+            assert_eq!(fmi2SetFMUstate(c, s), OK, "{state}: set the original");
+            assert_eq!(probe_state(c, &name), state);
+            // Each saved state also restores into an instance in every other
+            // state, which then is in the saved one.
+            for other in EVERY_STATE {
+                let other_name = format!("every-{state}-into-{other}");
+                let d = instance_in(other, &other_name, &cb);
+                let mut into = ptr::null_mut();
+                assert_eq!(
+                    fmi2DeSerializeFMUstate(d, buf.as_ptr(), size, &mut into),
+                    OK,
+                    "{state} into {other}: deserialize"
+                );
+                assert_eq!(fmi2SetFMUstate(d, into), OK, "{state} into {other}");
+                assert_eq!(probe_state(d, &other_name), state, "{state} into {other}");
+                assert_eq!(fmi2FreeFMUstate(d, &mut into), OK);
+                assert!(into.is_null());
+                fmi2FreeInstance(d);
+            }
+            // fmi2FreeFMUstate.
+            assert_eq!(fmi2FreeFMUstate(c, &mut s), OK, "{state}: free");
+            assert_eq!(fmi2FreeFMUstate(c, &mut restored), OK, "{state}: free");
+            assert!(s.is_null() && restored.is_null());
+            let illegal = log_capture::lines_of(&name)
+                .iter()
+                .any(|l| l.message.contains("FMUstate") && l.message.contains("not allowed"));
+            assert!(!illegal, "{state}: a state function was refused");
+            fmi2FreeInstance(c);
+        }
+    }
+}
+
+/// A state saved in Initialization Mode keeps the values set there: with the
+/// tunable k = 2 saved and k = 3 set after, restoring gives k = 2 back, the
+/// instance still in Initialization Mode, and the run integrates with k = 2
+/// (x = k·u·h = 2·1·0.5 = 1 after one step).
+#[test]
+fn a_state_saved_in_initialization_mode_restores_its_values_and_mode() {
+    let cb = callbacks();
+    let name = "init-state";
+    let c = instance_in("InitializationMode", name, &cb);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(set_real(c, K, 2.0), OK);
+        assert_eq!(set_real(c, U, 1.0), OK);
+        let mut s = ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut s), OK);
+        assert_eq!(set_real(c, K, 3.0), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), OK);
+        assert_eq!(get_real(c, X), 1.5);
+        assert_eq!(fmi2SetFMUstate(c, s), OK);
+        assert_eq!(probe_state(c, name), "InitializationMode");
+        assert_eq!(get_real(c, K), 2.0);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), OK);
+        assert_eq!(get_real(c, X), 1.0);
+        assert_eq!(fmi2FreeFMUstate(c, &mut s), OK);
+        fmi2FreeInstance(c);
+    }
+}

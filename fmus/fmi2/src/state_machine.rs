@@ -108,12 +108,15 @@ functions! {
     SetInteger = "fmi2SetInteger", I | INIT | SC;
     SetBoolean = "fmi2SetBoolean", I | INIT | SC;
     SetString = "fmi2SetString", I | INIT | SC;
-    GetFmuState = "fmi2GetFMUstate", I | SC | T;
-    SetFmuState = "fmi2SetFMUstate", I | SC | SF | T | E;
+    // The FMU-state functions in every state (FMI 2.0 section 4.2.4's table:
+    // instantiated, initialization mode, stepComplete, stepFailed,
+    // terminated and error alike).
+    GetFmuState = "fmi2GetFMUstate", ALL;
+    SetFmuState = "fmi2SetFMUstate", ALL;
     FreeFmuState = "fmi2FreeFMUstate", ALL;
     SerializedFmuStateSize = "fmi2SerializedFMUstateSize", ALL;
     SerializeFmuState = "fmi2SerializeFMUstate", ALL;
-    DeSerializeFmuState = "fmi2DeSerializeFMUstate", I | SC | SF | T | E;
+    DeSerializeFmuState = "fmi2DeSerializeFMUstate", ALL;
     GetDirectionalDerivative = "fmi2GetDirectionalDerivative", INIT | SC | SF | T | E;
     SetRealInputDerivatives = "fmi2SetRealInputDerivatives", I | INIT | SC;
     GetRealOutputDerivatives = "fmi2GetRealOutputDerivatives", SC | SF | T | E;

@@ -13,13 +13,12 @@
 //! holds `modeldescriptions/` and `fmus/` (the workspace, or `tests` for the
 //! test FMUs).
 
-mod archive;
 mod documentation;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use archive::Entries;
+use armc_packager::archive::{self, Entries};
 
 /// `PhantomPlant` → `phantom_plant` (the cdylib's file stem).
 fn snake(name: &str) -> String {
