@@ -1,6 +1,10 @@
 //! Inputs driven by files: a column of a CSV file (with a `time` column) or a
 //! channel of a WFDB record (formats 212 and 16), held or linearly interpolated
 //! at each communication point.
+//!
+//! CSV files are read as the FMI Cross-Check writes its `_in.csv`: names in
+//! the first row quoted (`"time","u"`) or not, and a time given twice marks a
+//! step of the input: the second row's value holds from that time on.
 
 use std::path::Path;
 
@@ -15,7 +19,7 @@ pub enum Interpolation {
     Linear,
 }
 
-/// A sampled signal: strictly increasing times and values.
+/// A sampled signal: non-decreasing times (a time twice is a step) and values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FileSignal {
     /// Sample times (s).
@@ -30,7 +34,8 @@ pub struct FileSignal {
 
 impl FileSignal {
     /// The value at `t`; before the first sample the first value, after the
-    /// last the last.
+    /// last the last. At a time given twice, the later sample's value (the
+    /// value after the step).
     pub fn at(&self, t: f64) -> f64 {
         let n = self.times.len();
         // Index of the last sample with time <= t, allowing for t = n·h and
@@ -54,6 +59,43 @@ fn err(path: &Path, m: impl Into<String>) -> MasterError {
     MasterError::system(format!("{}: {}", path.display(), m.into()))
 }
 
+/// The column names of a CSV header row, each unquoted: `"a ""b"""` is
+/// `a "b"` (RFC 4180's doubled quote), `a` is `a`.
+fn csv_names(header: &str) -> Vec<String> {
+    header
+        .split(',')
+        .map(|n| {
+            let n = n.trim();
+            match n.strip_prefix('"').and_then(|m| m.strip_suffix('"')) {
+                Some(inner) => inner.replace("\"\"", "\""),
+                None => n.to_owned(),
+            }
+        })
+        .collect()
+}
+
+/// The data rows of a CSV file: its lines but blank ones and `#` comments,
+/// numbered from 1.
+fn csv_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(n, l)| (n + 1, l))
+        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'))
+}
+
+/// The names of the columns of the CSV file at `path` but `time`, in order.
+pub fn csv_columns(path: &Path) -> Result<Vec<String>, MasterError> {
+    let text = std::fs::read_to_string(path).map_err(|e| err(path, e.to_string()))?;
+    let (_, header) = csv_lines(&text)
+        .next()
+        .ok_or_else(|| err(path, "the file is empty"))?;
+    let names = csv_names(header);
+    if !names.iter().any(|n| n == "time") {
+        return Err(err(path, "no 'time' column in the first row"));
+    }
+    Ok(names.into_iter().filter(|n| n != "time").collect())
+}
+
 /// Reads `column` of a CSV file whose first row names the columns, one of
 /// them `time`.
 pub fn read_csv(
@@ -62,17 +104,14 @@ pub fn read_csv(
     interpolation: Interpolation,
 ) -> Result<FileSignal, MasterError> {
     let text = std::fs::read_to_string(path).map_err(|e| err(path, e.to_string()))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+    let mut lines = csv_lines(&text);
     let (_, header) = lines.next().ok_or_else(|| err(path, "the file is empty"))?;
-    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let names = csv_names(header);
     let ti = names
         .iter()
-        .position(|n| *n == "time")
+        .position(|n| n == "time")
         .ok_or_else(|| err(path, "no 'time' column in the first row"))?;
-    let ci = names.iter().position(|n| *n == column).ok_or_else(|| {
+    let ci = names.iter().position(|n| n == column).ok_or_else(|| {
         err(
             path,
             format!("no column '{column}' (columns: {})", names.join(", ")),
@@ -88,15 +127,21 @@ pub fn read_csv(
                 .ok_or_else(|| {
                     err(
                         path,
-                        format!("line {}: column {} is not a finite number", n + 1, names[i]),
+                        format!(
+                            "line {n}: column {} is not a finite number ('{}')",
+                            names[i],
+                            f.get(i).copied().unwrap_or("")
+                        ),
                     )
                 })
         };
         let t = num(ti)?;
-        if times.last().is_some_and(|p| t <= *p) {
+        if let Some(p) = times.last()
+            && t < *p
+        {
             return Err(err(
                 path,
-                format!("line {}: time {t} does not increase", n + 1),
+                format!("line {n}: time {t} is before the row above's {p}"),
             ));
         }
         times.push(t);
@@ -160,16 +205,10 @@ pub fn read_spec(spec: &str) -> Result<FileSignal, MasterError> {
     } else {
         let column = match column {
             Some(c) => c.to_owned(),
-            None => {
-                let text = std::fs::read_to_string(path).map_err(|e| err(path, e.to_string()))?;
-                let header = text.lines().next().unwrap_or("");
-                header
-                    .split(',')
-                    .map(str::trim)
-                    .find(|c| *c != "time")
-                    .ok_or_else(|| err(path, "no data column besides 'time'"))?
-                    .to_owned()
-            }
+            None => csv_columns(path)?
+                .into_iter()
+                .next()
+                .ok_or_else(|| err(path, "no data column besides 'time'"))?,
         };
         read_csv(path, &column, interpolation)
     }
@@ -201,6 +240,42 @@ mod tests {
         );
     }
 
+    /// The FMI Cross-Check's `_in.csv` form: quoted names, and a time given
+    /// twice for a step of the input (the vendors' files mark steps so): u is
+    /// 0 until 0.9 s and 1 from 0.9 s on, linear or held.
+    #[test]
+    fn cross_check_inputs_quoted_names_and_a_repeated_time_as_a_step() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("m_in.csv");
+        std::fs::write(
+            &p,
+            "\"time\",\"u\",\"a \"\"b\"\"\"\n0,0,5\n0.9,0,5\n0.9,1,6\n2,1,7\n",
+        )
+        .unwrap();
+        assert_eq!(csv_columns(&p).unwrap(), ["u", "a \"b\""]);
+        for i in [Interpolation::Hold, Interpolation::Linear] {
+            let s = read_csv(&p, "u", i).unwrap();
+            assert_eq!(
+                [
+                    s.at(0.0),
+                    s.at(0.5),
+                    s.at(0.9 - 1e-9),
+                    s.at(0.9),
+                    s.at(1.5),
+                    s.at(3.0)
+                ],
+                [0.0, 0.0, 0.0, 1.0, 1.0, 1.0],
+                "{i:?}"
+            );
+        }
+        let b = read_csv(&p, "a \"b\"", Interpolation::Linear).unwrap();
+        assert_eq!([b.at(0.9), b.at(1.45), b.at(2.0)], [6.0, 6.5, 7.0]);
+        assert_eq!(
+            read_spec(p.to_str().unwrap()).unwrap().origin,
+            format!("{}#u", p.display())
+        );
+    }
+
     #[test]
     fn csv_columns_and_errors() {
         let dir = tempfile::tempdir().unwrap();
@@ -218,12 +293,17 @@ mod tests {
                 .to_string()
                 .contains("no column 'c'")
         );
-        std::fs::write(&p, "time,a\n0,1\n0,2\n").unwrap();
+        std::fs::write(&p, "time,a\n0,1\n1,2\n0.5,2\n").unwrap();
+        let e = read_spec(p.to_str().unwrap()).unwrap_err().to_string();
         assert!(
-            read_spec(p.to_str().unwrap())
-                .unwrap_err()
-                .to_string()
-                .contains("does not increase")
+            e.contains("line 4: time 0.5 is before the row above's 1"),
+            "{e}"
+        );
+        std::fs::write(&p, "time,a\n0,1\nx,2\n").unwrap();
+        let e = read_spec(p.to_str().unwrap()).unwrap_err().to_string();
+        assert!(
+            e.contains("line 3: column time is not a finite number ('x')"),
+            "{e}"
         );
         assert!(
             read_spec("x.csv,cubic")

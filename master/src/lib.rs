@@ -9,6 +9,7 @@
 //! results written so far.
 
 pub mod component;
+pub mod cross_check;
 pub mod error;
 pub mod file_inputs;
 pub mod fmu_log;

@@ -32,13 +32,23 @@ struct Common {
     /// SystemStructure.ssd, or a bare .fmu (its variables named without a
     /// component in --set, --input and --record)
     system: PathBuf,
+    /// Start time (s); default: the system's DefaultExperiment
+    #[arg(long)]
+    start_time: Option<f64>,
     /// Stop time (s); default: the system's DefaultExperiment
     #[arg(long)]
     stop_time: Option<f64>,
+    /// Start, stop, step and relative tolerance from an FMI Cross-Check
+    /// `_ref.opt` file (StartTime, StopTime, StepSize, RelTol); --start-time,
+    /// --stop-time and --step override it
+    #[arg(long, value_name = "REF_OPT")]
+    options: Option<PathBuf>,
     /// Base communication step (s); default: the system's annotation
     #[arg(long)]
     step: Option<f64>,
-    /// Drive an input from a file: component.variable=PATH[#COLUMN|#CHANNEL][,hold|,linear]
+    /// Drive an input from a file: component.variable=PATH[#COLUMN|#CHANNEL][,hold|,linear];
+    /// a CSV file alone (PATH.csv) drives every input its columns name
+    /// (component.variable, or the variable of a bare FMU), linearly
     #[arg(long = "input", value_name = "C.V=FILE")]
     inputs: Vec<String>,
     /// Record only these outputs (component.variable); default: every output
@@ -98,6 +108,17 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Import an FMI Cross-Check tree (fmus/2.0/cs/linux64/TOOL/VERSION/MODEL/)
+    /// as an importing tool: run each model with its _in.csv and _ref.opt,
+    /// compare with _ref.csv by the cross-check's tube rule, write the
+    /// results tree and summary.md
+    CrossCheck {
+        /// The tree (holding fmus/, or fmus/ itself)
+        dir: PathBuf,
+        /// Where the results tree and summary.md go
+        #[arg(long, default_value = "out/cross-check")]
+        out: PathBuf,
+    },
     /// Print a summary of an FMU's model description
     Info {
         /// The .fmu file
@@ -133,11 +154,32 @@ fn qualify(system: &ssp::SystemSpec, names: &[String]) -> Vec<String> {
     }
 }
 
+/// The `--input`s as `C.V=FILE#COLUMN,…`: a CSV file given alone stands
+/// for one per column (the FMI Cross-Check's `_in.csv`).
+fn expand_inputs(inputs: &[String]) -> Result<Vec<String>, MasterError> {
+    let mut out = Vec::new();
+    for i in inputs {
+        if i.contains('=') {
+            out.push(i.clone());
+            continue;
+        }
+        let path = std::path::Path::new(i);
+        for column in armc_master::file_inputs::csv_columns(path)? {
+            out.push(format!("{column}={i}#{column},linear"));
+        }
+    }
+    Ok(out)
+}
+
 fn options(c: &Common, system: &ssp::SystemSpec, out: PathBuf) -> Result<RunOptions, MasterError> {
     let mut o = RunOptions::new(out);
-    o.stop_time = c.stop_time;
-    o.step = c.step;
-    o.inputs = qualify(system, &c.inputs)
+    if let Some(f) = &c.options {
+        armc_master::cross_check::read_ref_opt(f)?.apply(&mut o);
+    }
+    o.start_time = c.start_time.or(o.start_time);
+    o.stop_time = c.stop_time.or(o.stop_time);
+    o.step = c.step.or(o.step);
+    o.inputs = qualify(system, &expand_inputs(&c.inputs)?)
         .iter()
         .map(|s| Assignment::parse(s))
         .collect::<Result<_, _>>()?;
@@ -242,6 +284,16 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             }
             println!("{}", packed.path.display());
             Ok(ExitCode::SUCCESS)
+        }
+        Command::CrossCheck { dir, out } => {
+            let runs = armc_master::cross_check::run_tree(&dir, &out)?;
+            print!("{}", armc_master::cross_check::summary_table(&runs));
+            println!("\n{}", out.join("summary.md").display());
+            Ok(if runs.iter().all(|r| r.verdict.name() == "passed") {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(3)
+            })
         }
         Command::Info { fmu } => {
             print!("{}", info::info(&fmu)?);

@@ -56,8 +56,13 @@ impl Assignment {
 /// How to run.
 #[derive(Clone, Debug)]
 pub struct RunOptions {
+    /// Overrides the system's start time.
+    pub start_time: Option<f64>,
     /// Overrides the system's stop time.
     pub stop_time: Option<f64>,
+    /// The relative tolerance given to each FMU's `fmi2SetupExperiment`
+    /// (none by default: the FMUs' own).
+    pub tolerance: Option<f64>,
     /// Overrides the system's base step.
     pub step: Option<f64>,
     /// Parameter and start values, applied after the system's bindings.
@@ -90,7 +95,9 @@ impl RunOptions {
     /// Defaults: the system's own times, Gauss-Seidel, everything recorded.
     pub fn new(out_dir: impl Into<PathBuf>) -> RunOptions {
         RunOptions {
+            start_time: None,
             stop_time: None,
+            tolerance: None,
             step: None,
             sets: Vec::new(),
             inputs: Vec::new(),
@@ -886,7 +893,7 @@ fn base_summary(system: &SystemSpec, opts: &RunOptions) -> Summary {
     Summary {
         system: system.name.clone(),
         mode: opts.mode.name().to_owned(),
-        start_time: system.start_time,
+        start_time: opts.start_time.unwrap_or(system.start_time),
         stop_time: opts.stop_time.or(system.stop_time).unwrap_or(f64::NAN),
         step: opts.step.or(system.step).unwrap_or(f64::NAN),
         steps: 0,
@@ -1042,7 +1049,12 @@ fn run_inner(
     fmu_log::install(true);
     std::fs::create_dir_all(&opts.out_dir)
         .map_err(|e| MasterError::system(format!("{}: {e}", opts.out_dir.display())))?;
-    let t0 = system.start_time;
+    let t0 = opts.start_time.unwrap_or(system.start_time);
+    if !t0.is_finite() {
+        return Err(MasterError::system(format!(
+            "start time {t0} s is not a finite number"
+        )));
+    }
     let h = positive(
         opts.step.or(system.step).ok_or_else(|| {
             MasterError::system(format!(
@@ -1228,7 +1240,7 @@ fn simulate(
     // connections in dependency order inside Initialization mode.
     for c in &mut run.components {
         c.call("fmi2SetupExperiment", t0, |i| {
-            i.setup_experiment(None, t0, Some(stop)).map(drop)
+            i.setup_experiment(opts.tolerance, t0, Some(stop)).map(drop)
         })?;
     }
     for spec in &system.components {

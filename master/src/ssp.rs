@@ -137,10 +137,9 @@ pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
     }
 }
 
-/// A bare FMU as a system of one component, named after the model, with no
-/// connections, as fmpy and OMSimulator run one: start, stop and step from
-/// its `DefaultExperiment` (the step may be missing: give `--step`).
-pub fn single_fmu(path: &Path) -> Result<SystemSpec, MasterError> {
+/// The model description of the `.fmu` at `path`, read from the archive
+/// without unpacking it.
+pub fn read_description(path: &Path) -> Result<armc_fmi2_xml::ModelDescription, MasterError> {
     use std::io::Read;
     let file = std::fs::File::open(path).map_err(|e| sys_err(path, e.to_string()))?;
     let mut zip =
@@ -150,8 +149,15 @@ pub fn single_fmu(path: &Path) -> Result<SystemSpec, MasterError> {
         .map_err(|e| sys_err(path, format!("no modelDescription.xml at the root: {e}")))?
         .read_to_string(&mut text)
         .map_err(|e| sys_err(path, format!("modelDescription.xml: {e}")))?;
-    let md = armc_fmi2_xml::ModelDescription::parse_fmi(&text)
-        .map_err(|e| sys_err(path, format!("modelDescription.xml: {e}")))?;
+    armc_fmi2_xml::ModelDescription::parse_fmi(&text)
+        .map_err(|e| sys_err(path, format!("modelDescription.xml: {e}")))
+}
+
+/// A bare FMU as a system of one component, named after the model, with no
+/// connections, as fmpy and OMSimulator run one: start, stop and step from
+/// its `DefaultExperiment` (the step may be missing: give `--step`).
+pub fn single_fmu(path: &Path) -> Result<SystemSpec, MasterError> {
+    let md = read_description(path)?;
     let de = md.default_experiment.clone().unwrap_or_default();
     Ok(SystemSpec {
         name: md.model_name.clone(),
