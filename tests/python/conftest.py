@@ -11,6 +11,14 @@ FMU_DIR = pathlib.Path(os.environ.get("ARMC_FMU_DIR", ROOT / "dist" / "fmus"))
 # The master's test blocks, built on the same layer (tests/fmus).
 TEST_FMU_DIR = ROOT / "dist" / "test-fmus"
 TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+# The SSP namespaces, with OMSimulator's and libcosim's annotation ones.
+SSP_NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+}
 # The shared recordings (never copied into the repository).
 DATA = pathlib.Path(os.environ.get("ARMC_DATA_DIR", ROOT.parent / "shared" / "data"))
 
@@ -91,3 +99,25 @@ class initialised_slave:
         finally:
             shutil.rmtree(self.unzipped, ignore_errors=True)
         return False
+
+
+@pytest.fixture(scope="session")
+def cross_check_tree(tmp_path_factory):
+    """Our FMUs and the test FMUs published as a cross-check exporter does
+    (build-scripts/cross_check.py): per model its inputs, options and
+    reference."""
+    import subprocess
+    import sys
+
+    out = tmp_path_factory.mktemp("xc")
+    res = subprocess.run([sys.executable, str(ROOT / "build-scripts" / "cross_check.py"), "--out", str(out),
+                          "--tests"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    return out
+
+
+def cross_check_model(tree, model):
+    """The directory of `model` in a tree made by build-scripts/cross_check.py."""
+    tool = "armc-fmi-tests" if model.startswith("Test") else "armc-fmi"
+    (version,) = (tree / "fmus" / "2.0" / "cs" / "linux64" / tool).iterdir()
+    return version / model

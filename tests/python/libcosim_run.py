@@ -10,11 +10,8 @@ from xml.etree import ElementTree as ET
 
 import numpy as np
 
-NS = {
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
-}
+from conftest import SSP_NS as NS
+
 # libcosim's enums (libcosimpy.CosimEnums): causality output, types.
 OUTPUT = 2
 REAL, INTEGER, BOOLEAN = 0, 1, 2

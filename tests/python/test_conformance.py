@@ -71,11 +71,16 @@ def test_default_experiment_runs_as_co_simulation(fmu):
 
 
 def test_packaging_is_reproducible(fmu):
+    import zipfile
+
     target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    with zipfile.ZipFile(fmu) as z:
+        win64 = any(n.startswith("binaries/win64/") for n in z.namelist())
+    libs = ["--win64-lib-dir", str(target / "win64" / "x86_64-win7-windows-gnu" / "release")] if win64 else []
     with tempfile.TemporaryDirectory() as d:
         subprocess.run(
             [str(target / "release" / "fmu-package"), "--root", str(source_root(fmu)),
-             "--lib-dir", str(target / "release"), "--out-dir", d, fmu.stem],
+             "--lib-dir", str(target / "release"), *libs, "--out-dir", d, fmu.stem],
             check=True, capture_output=True,
         )
         again = pathlib.Path(d) / fmu.name

@@ -12,11 +12,10 @@ model without its _ref.opt is rejected, each with its reason."""
 
 import shutil
 import subprocess
-import sys
 
 import pytest
 
-from conftest import ROOT, TARGET
+from conftest import ROOT, TARGET, cross_check_model
 
 ARMC = TARGET / "release" / "armc"
 MODELS = ["EcgDetector", "HeartMotion", "PhantomPlant", "ReferenceEstimator", "RhmpcController",
@@ -24,19 +23,12 @@ MODELS = ["EcgDetector", "HeartMotion", "PhantomPlant", "ReferenceEstimator", "R
 TESTS = ["TestGain", "TestIntegrator", "TestSine"]
 
 
-@pytest.fixture(scope="module")
-def tree(tmp_path_factory):
-    out = tmp_path_factory.mktemp("xc")
-    res = subprocess.run([sys.executable, str(ROOT / "build-scripts" / "cross_check.py"), "--out", str(out),
-                          "--tests"], capture_output=True, text=True)
-    assert res.returncode == 0, res.stderr
-    return out
+@pytest.fixture
+def tree(cross_check_tree):
+    return cross_check_tree
 
 
-def model_dir(tree, model):
-    tool = "armc-fmi-tests" if model in TESTS else "armc-fmi"
-    (d,) = (tree / "fmus" / "2.0" / "cs" / "linux64" / tool).iterdir()
-    return d / model
+model_dir = cross_check_model
 
 
 def test_fmpy_finds_no_problem_in_the_published_tree(tree):

@@ -23,15 +23,8 @@ import numpy as np
 import pytest
 
 import libcosim_run
-from conftest import ROOT, TARGET
+from conftest import ROOT, TARGET, SSP_NS as NS
 
-NS = {
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-    "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
-    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
-}
 MADE_TO_FAIL = {"failing.ssd", "loop.ssd"}
 SHIPPED = sorted((ROOT / "systems").glob("*.ssd")) + sorted((ROOT / "experiments" / "systems").glob("*.ssd")) \
     + sorted((ROOT / "tests" / "systems").glob("*.ssd"))

@@ -399,6 +399,10 @@ fn status_queries_and_unsupported_functions() {
 }
 
 #[test]
+#[cfg_attr(
+    windows,
+    ignore = "nm reads ELF; the DLLs' export tables are checked with MinGW's objdump by tests/python/test_win64.py"
+)]
 fn exactly_the_34_functions_are_exported() {
     // The list of FMI 2.0 Co-Simulation functions (NOTES section 2).
     const FUNCTIONS: [&str; 34] = [

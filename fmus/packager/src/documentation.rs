@@ -10,7 +10,7 @@ fn cell(v: &Option<String>) -> String {
 }
 
 /// The whole page: `model_html` is the model's fragment, inserted as written.
-pub fn index_html(md: &ModelDescription, model_html: &str) -> String {
+pub fn index_html(md: &ModelDescription, model_html: &str, platforms: &[&str]) -> String {
     let mut out = String::new();
     let name = escape(&md.model_name);
     let _ = write!(
@@ -25,13 +25,18 @@ code,pre{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{name}</h1>\n"
     }
     let _ = writeln!(
         out,
-        "<p>FMI 2.0 Co-Simulation; model identifier <code>{}</code>; GUID <code>{}</code>{}.</p>",
+        "<p>FMI 2.0 Co-Simulation; model identifier <code>{}</code>; GUID <code>{}</code>{}; binaries for {}.</p>",
         escape(&md.model_identifier),
         escape(&md.guid),
         md.version
             .as_deref()
             .map(|v| format!("; version {}", escape(v)))
-            .unwrap_or_default()
+            .unwrap_or_default(),
+        platforms
+            .iter()
+            .map(|p| format!("<code>{p}</code>"))
+            .collect::<Vec<_>>()
+            .join(" and ")
     );
     out.push_str(model_html);
     let _ = writeln!(

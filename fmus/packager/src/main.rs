@@ -1,7 +1,7 @@
 //! `fmu-package`: packages one built FMU.
 //!
 //! ```text
-//! fmu-package --root DIR --lib-dir DIR --out-dir DIR MODEL...
+//! fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --out-dir DIR MODEL...
 //! ```
 //!
 //! For each MODEL (a model name) it reads `ROOT/modeldescriptions/MODEL.xml`,
@@ -9,7 +9,10 @@
 //! cdylib), `ROOT/fmus/<model in kebab case>/doc/model.html` and, where present,
 //! that crate's `resources/` directory, and writes `OUT_DIR/MODEL.fmu` with
 //! `modelDescription.xml`, `binaries/linux64/<model_identifier>.so`,
-//! `documentation/index.html` and `resources/…`. `ROOT` is the directory that
+//! `documentation/index.html` and `resources/…`; with `--win64-lib-dir` also
+//! `binaries/win64/<model_identifier>.dll` from `WIN64_LIB_DIR/<model
+//! identifier in snake case>.dll` (the crate's cdylib built for Windows).
+//! `ROOT` is the directory that
 //! holds `modeldescriptions/` and `fmus/` (the workspace, or `tests` for the
 //! test FMUs).
 
@@ -59,7 +62,13 @@ fn add_dir(entries: &mut Entries, dir: &Path, prefix: &str) -> Result<(), String
     Ok(())
 }
 
-fn package(root: &Path, lib_dir: &Path, out_dir: &Path, model: &str) -> Result<PathBuf, String> {
+/// Where the built libraries are: linux64 always, win64 where built.
+struct LibDirs {
+    linux64: PathBuf,
+    win64: Option<PathBuf>,
+}
+
+fn package(root: &Path, libs: &LibDirs, out_dir: &Path, model: &str) -> Result<PathBuf, String> {
     let xml_path = root.join("modeldescriptions").join(format!("{model}.xml"));
     let md = armc_fmi2_xml::read(&xml_path)?;
     if md.model_name != model {
@@ -70,7 +79,9 @@ fn package(root: &Path, lib_dir: &Path, out_dir: &Path, model: &str) -> Result<P
         ));
     }
     let crate_dir = root.join("fmus").join(snake(model).replace('_', "-"));
-    let lib = lib_dir.join(format!("lib{}.so", snake(&md.model_identifier)));
+    let lib = libs
+        .linux64
+        .join(format!("lib{}.so", snake(&md.model_identifier)));
     let doc = crate_dir.join("doc").join("model.html");
     let doc_html = String::from_utf8(read(&doc)?).map_err(|e| format!("{}: {e}", doc.display()))?;
 
@@ -83,10 +94,29 @@ fn package(root: &Path, lib_dir: &Path, out_dir: &Path, model: &str) -> Result<P
             true,
         ),
     );
+    if let Some(dir) = &libs.win64 {
+        let dll = dir.join(format!("{}.dll", snake(&md.model_identifier)));
+        entries.insert(
+            format!("binaries/win64/{}.dll", md.model_identifier),
+            (
+                read(&dll).map_err(|e| format!("{e} (build the crate for win64 first)"))?,
+                true,
+            ),
+        );
+    }
     entries.insert(
         "documentation/index.html".into(),
         (
-            documentation::index_html(&md, &doc_html).into_bytes(),
+            documentation::index_html(
+                &md,
+                &doc_html,
+                if libs.win64.is_some() {
+                    &["linux64", "win64"]
+                } else {
+                    &["linux64"]
+                },
+            )
+            .into_bytes(),
             false,
         ),
     );
@@ -102,8 +132,10 @@ fn package(root: &Path, lib_dir: &Path, out_dir: &Path, model: &str) -> Result<P
 }
 
 fn run(args: &[String]) -> Result<(), String> {
-    let usage = "usage: fmu-package --root DIR --lib-dir DIR --out-dir DIR MODEL...";
+    let usage =
+        "usage: fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --out-dir DIR MODEL...";
     let (mut root, mut lib_dir, mut out_dir, mut models) = (None, None, None, Vec::new());
+    let mut win64 = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || {
@@ -114,6 +146,7 @@ fn run(args: &[String]) -> Result<(), String> {
         match a.as_str() {
             "--root" => root = Some(PathBuf::from(value()?)),
             "--lib-dir" => lib_dir = Some(PathBuf::from(value()?)),
+            "--win64-lib-dir" => win64 = Some(PathBuf::from(value()?)),
             "--out-dir" => out_dir = Some(PathBuf::from(value()?)),
             s if s.starts_with("--") => return Err(format!("unknown option {s}; {usage}")),
             s => models.push(s.to_owned()),
@@ -125,8 +158,12 @@ fn run(args: &[String]) -> Result<(), String> {
     if models.is_empty() {
         return Err(format!("no model named; {usage}"));
     }
+    let libs = LibDirs {
+        linux64: lib_dir,
+        win64,
+    };
     for m in models {
-        let out = package(&root, &lib_dir, &out_dir, &m).map_err(|e| format!("{m}: {e}"))?;
+        let out = package(&root, &libs, &out_dir, &m).map_err(|e| format!("{m}: {e}"))?;
         println!("{}", out.display());
     }
     Ok(())
