@@ -20,12 +20,15 @@ most 1 MB; at most 10 variables in a reference). With --tests the test FMUs
 
 import argparse
 import math
+import os
 import pathlib
 import shutil
 import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+ARMC = TARGET / "release" / "armc"
 TOOL = "armc-fmi"
 
 
@@ -53,8 +56,8 @@ def grid(stop, dt):
 def heart_ecg(stop, h):
     """The ECG that HeartMotion (synthetic, its defaults) makes, one sample a
     step, from our master: the EcgDetector's input."""
-    out = ROOT / "target" / "cross-check-ecg"
-    subprocess.run([str(ROOT / "target" / "release" / "armc"), "run", str(ROOT / "dist" / "fmus" / "HeartMotion.fmu"),
+    out = TARGET / "cross-check-ecg"
+    subprocess.run([str(ARMC), "run", str(ROOT / "dist" / "fmus" / "HeartMotion.fmu"),
                     "--step", repr(h), "--stop-time", repr(stop), "--record", "ecg", "--out", str(out)],
                    check=True, capture_output=True)
     lines = (out / "results.csv").read_text().splitlines()[1:]
@@ -139,7 +142,7 @@ def export(model, case, fmu, out, ver):
     if case["interval"]:
         opt.append(("OutputIntervalLength", case["interval"]))
     (d / f"{model}_ref.opt").write_text("".join(f"{k}, {v!r}\n" for k, v in opt))
-    armc = [str(ROOT / "target" / "release" / "armc"), "run", f"{model}.fmu", "--options", f"{model}_ref.opt"]
+    armc = [str(ARMC), "run", f"{model}.fmu", "--options", f"{model}_ref.opt"]
     if case["inputs"] == "ecg":
         rows = heart_ecg(case["stop"], case["step"])
         write_csv(d / f"{model}_in.csv", ["ecg"], rows)
@@ -153,7 +156,7 @@ def export(model, case, fmu, out, ver):
         armc += ["--output-interval", repr(case["interval"])]
     for r in case["record"]:
         armc += ["--record", r]
-    run_dir = ROOT / "target" / "cross-check-runs" / model
+    run_dir = TARGET / "cross-check-runs" / model
     res = subprocess.run(armc + ["--out", str(run_dir)], cwd=d, capture_output=True, text=True)
     if res.returncode:
         raise RuntimeError(f"{model}: {' '.join(armc)}: {res.stderr}")
