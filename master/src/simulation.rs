@@ -1058,7 +1058,7 @@ fn run_inner(
     let h = positive(
         opts.step.or(system.step).ok_or_else(|| {
             MasterError::system(format!(
-                "{}: no base step: give --step, or an org.armc-fmi Master or org.openmodelica FixedStepMaster annotation",
+                "{}: no base step: give --step, an oms:FixedStepMaster or osp:FixedStepAlgorithm annotation (a system), or a DefaultExperiment stepSize (a bare FMU)",
                 system.path.display()
             ))
         })?,
