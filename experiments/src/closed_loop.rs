@@ -708,7 +708,7 @@ fn figures(results: &Path, dir: &Path, t0: f64) -> Result<Vec<PathBuf>, String> 
 fn record_zero_phase_file(o: &Options, stop: f64) -> Result<PathBuf, String> {
     let path = zero_phase_file(o);
     let dir = path.parent().unwrap_or(&o.out).to_path_buf();
-    let system_path = crate::workspace_root().join("systems/heart_samples.ssd");
+    let system_path = crate::install_root().join("systems/heart_samples.ssd");
     let system = armc_master::load(&system_path).map_err(err)?;
     let sets: Vec<&String> = o.sets.iter().filter(|s| s.starts_with("heart.")).collect();
     if sets.iter().any(|s| s.starts_with("heart.sampleRate=")) {
@@ -804,7 +804,7 @@ fn sweep(o: &Options, base: &SystemSpec) -> Result<(), String> {
 /// `closed-loop`: every case, tables.md and the figures of the RHMPC-ECG run
 /// (or, with `--sweep`, the Fig 5.1 grid).
 pub fn experiments(o: &Options) -> Result<(), String> {
-    let root = crate::workspace_root();
+    let root = crate::install_root();
     if o.sweep {
         let path = o
             .system

@@ -24,9 +24,24 @@ use armc_master::{RunOptions, Summary, SystemSpec};
 /// printed, (4.1)-(4.4): no delay compensation, no carried drift (both ours).
 pub const THESIS_ESTIMATOR: [&str; 2] = ["est.delayCompensation=false", "est.offsetCutoff=0"];
 
-/// The workspace root (for the default system and data paths).
-pub fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+/// Where the default systems are (`systems/armc_loop.ssd` and its siblings)
+/// and, above it, the default data directory: the unpacked release bundle or
+/// installed wheel when the running program is its `bin/armc-experiments`
+/// (the directory above `bin/` holds `systems/armc_loop.ssd`), else the
+/// workspace it was built in.
+pub fn install_root() -> PathBuf {
+    std::env::current_exe()
+        .ok()
+        .and_then(|exe| installed_root(&exe))
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".."))
+}
+
+/// `ROOT` for `ROOT/bin/<program>` where `ROOT/systems/armc_loop.ssd` exists.
+fn installed_root(exe: &Path) -> Option<PathBuf> {
+    let bin = exe.parent()?;
+    let root = bin.parent()?;
+    (bin.file_name()? == "bin" && root.join("systems").join("armc_loop.ssd").is_file())
+        .then(|| root.to_path_buf())
 }
 
 /// Runs `system` into `out` with the `component.variable=value` assignments
@@ -53,5 +68,32 @@ pub fn run_into(
     match outcome.error {
         Some(e) => Err(format!("{}: {e}", out.display())),
         None => Ok(outcome.summary),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unpacked_bundle_is_found_from_its_bin_directory() {
+        let d = tempfile::tempdir().unwrap();
+        let exe = d.path().join("bin").join("armc-experiments");
+        std::fs::create_dir_all(exe.parent().unwrap()).unwrap();
+        // No systems/armc_loop.ssd beside bin/: not a bundle.
+        assert_eq!(installed_root(&exe), None);
+        std::fs::create_dir_all(d.path().join("systems")).unwrap();
+        std::fs::write(d.path().join("systems").join("armc_loop.ssd"), "").unwrap();
+        assert_eq!(installed_root(&exe).as_deref(), Some(d.path()));
+        // A program outside a bin/ directory (target/release) is not one.
+        let elsewhere = d.path().join("release").join("armc-experiments");
+        assert_eq!(installed_root(&elsewhere), None);
+        // Built in the workspace, the tests fall back to it.
+        assert!(
+            install_root()
+                .join("systems")
+                .join("armc_loop.ssd")
+                .is_file()
+        );
     }
 }

@@ -21,7 +21,11 @@ use armc_experiments::{closed_loop, ecg_bench, prediction};
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "armc-experiments", about = "Experiments on the ARMC loop")]
+#[command(
+    name = "armc-experiments",
+    version = armc_master::build_info::LONG_VERSION,
+    about = "Experiments on the ARMC loop"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -68,8 +72,9 @@ struct EcgBenchArgs {
     #[arg(long, default_value = "out/ecg-bench")]
     out: PathBuf,
     /// The detector system: a component `ecg` with the EcgDetector interface
-    #[arg(long, default_value = "systems/ecg_bench.ssd")]
-    system: PathBuf,
+    /// (default: systems/ecg_bench.ssd of the workspace or the installed bundle)
+    #[arg(long)]
+    system: Option<PathBuf>,
     /// Score QRS, T and P peaks against a delineation (LUDB): channel and annotator `ii`
     #[arg(long)]
     waves: bool,
@@ -99,7 +104,11 @@ struct EcgBenchArgs {
 }
 
 fn ecg_bench(a: EcgBenchArgs) -> Result<(), String> {
-    let spec = armc_master::load(&a.system).map_err(|e| e.to_string())?;
+    let system = a
+        .system
+        .clone()
+        .unwrap_or_else(|| armc_experiments::install_root().join("systems/ecg_bench.ssd"));
+    let spec = armc_master::load(&system).map_err(|e| e.to_string())?;
     let o = ecg_bench::BenchOptions {
         db: a.db,
         records: a.records,

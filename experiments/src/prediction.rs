@@ -234,7 +234,7 @@ fn data_sets(o: &Options) -> Result<Vec<DataSet>, String> {
 
 /// `predict-bench`: the table, and with `--sweep` the Fig 5.1 grid.
 pub fn bench(o: &Options) -> Result<(), String> {
-    let root = crate::workspace_root();
+    let root = crate::install_root();
     let system_path = o
         .system
         .clone()

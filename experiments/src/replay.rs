@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 pub fn mitdb_header(data: Option<&Path>, record: &str, who: &str) -> Option<PathBuf> {
     let data = data
         .map(Path::to_path_buf)
-        .unwrap_or_else(|| armc_wfdb::data_dir(&crate::workspace_root()));
+        .unwrap_or_else(|| armc_wfdb::data_dir(&crate::install_root()));
     let hea = data.join("mitdb-ds1").join(format!("{record}.hea"));
     if hea.is_file() {
         Some(hea)

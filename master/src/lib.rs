@@ -8,6 +8,7 @@
 //! names the component, the FMI call and the simulation time, keeping the
 //! results written so far.
 
+pub mod build_info;
 pub mod component;
 pub mod cross_check;
 pub mod error;

@@ -12,7 +12,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 #[derive(Parser)]
 #[command(
     name = "armc",
-    version,
+    version = armc_master::build_info::LONG_VERSION,
     about = "Co-simulation master for FMI 2.0 Co-Simulation FMUs: SSP 1.0 systems or a bare FMU"
 )]
 struct Cli {

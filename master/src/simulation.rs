@@ -12,7 +12,7 @@ use std::rc::Rc;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use armc_fmi2_xml::VarType;
+use armc_fmi2_xml::{ModelDescription, VarType};
 use fmi::fmi2::instance::{CoSimulation, Common};
 use serde::Serialize;
 
@@ -121,6 +121,12 @@ pub struct ComponentSummary {
     pub name: String,
     /// The FMU file.
     pub fmu: String,
+    /// The FMU's `modelName` (None where its description could not be read).
+    pub model_name: Option<String>,
+    /// The FMU's `guid`.
+    pub guid: Option<String>,
+    /// The FMU's `version` attribute, where it has one.
+    pub version: Option<String>,
     /// Step factor.
     pub step_factor: u64,
     /// Seconds inside its FMI calls (with --profile).
@@ -132,6 +138,11 @@ pub struct ComponentSummary {
 /// `summary.json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary {
+    /// The version of the master that ran ([`crate::build_info::VERSION`]).
+    pub armc_version: String,
+    /// The source revision it was built from
+    /// ([`crate::build_info::SOURCE_REVISION`]).
+    pub source_revision: String,
     /// The system's name.
     pub system: String,
     /// Coupling scheme.
@@ -891,6 +902,8 @@ pub fn run(system: &SystemSpec, opts: &RunOptions) -> Outcome {
 /// The summary before anything ran.
 fn base_summary(system: &SystemSpec, opts: &RunOptions) -> Summary {
     Summary {
+        armc_version: crate::build_info::VERSION.to_owned(),
+        source_revision: crate::build_info::SOURCE_REVISION.to_owned(),
         system: system.name.clone(),
         mode: opts.mode.name().to_owned(),
         start_time: opts.start_time.unwrap_or(system.start_time),
@@ -1017,17 +1030,29 @@ fn run_watched(system: &SystemSpec, opts: &RunOptions, limit: Duration) -> Outco
                 ),
             );
             let mut summary = base_summary(system, opts);
-            summary.components = system.components.iter().map(component_summary).collect();
+            // The instances are abandoned in the watched thread: the
+            // descriptions are read again from the FMU files.
+            summary.components = system
+                .components
+                .iter()
+                .map(|c| {
+                    component_summary(c, crate::ssp::read_description(&c.source).ok().as_ref())
+                })
+                .collect();
             let results = (shared.abandon(), shared.steps());
             return finish(summary, Some(e), started, results, opts);
         }
     }
 }
 
-fn component_summary(spec: &ComponentSpec) -> ComponentSummary {
+/// `md`: the FMU's description, where it was read.
+fn component_summary(spec: &ComponentSpec, md: Option<&ModelDescription>) -> ComponentSummary {
     ComponentSummary {
         name: spec.name.clone(),
         fmu: spec.source.display().to_string(),
+        model_name: md.map(|m| m.model_name.clone()),
+        guid: md.map(|m| m.guid.clone()),
+        version: md.and_then(|m| m.version.clone()),
         step_factor: spec.step_factor,
         fmi_time_s: None,
         fmi_calls: None,
@@ -1098,6 +1123,7 @@ fn run_inner(
                 f
             }
         };
+        components_out.push(component_summary(spec, Some(&fmu.md)));
         let instance_name = format!("{}{}", spec.name, opts.instance_suffix);
         components.push(Component::new(
             &spec.name,
@@ -1106,7 +1132,6 @@ fn run_inner(
             spec.step_factor,
             opts.profile,
         )?);
-        components_out.push(component_summary(spec));
     }
     let comp_index = |name: &str| -> Result<usize, MasterError> {
         components

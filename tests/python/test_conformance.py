@@ -80,7 +80,8 @@ def test_packaging_is_reproducible(fmu):
     with tempfile.TemporaryDirectory() as d:
         subprocess.run(
             [str(target / "release" / "fmu-package"), "--root", str(source_root(fmu)),
-             "--lib-dir", str(target / "release"), *libs, "--out-dir", d, fmu.stem],
+             "--lib-dir", str(target / "release"), *libs, "--licenses", str(target / "licenses"),
+             "--out-dir", d, fmu.stem],
             check=True, capture_output=True,
         )
         again = pathlib.Path(d) / fmu.name

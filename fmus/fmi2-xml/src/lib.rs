@@ -37,13 +37,34 @@ pub fn build_script(xml: &str) {
     let out_dir = std::env::var("OUT_DIR").expect("run by cargo");
     let path = Path::new(&manifest).join(xml);
     println!("cargo::rerun-if-changed={}", path.display());
-    let result = read(&path).and_then(|md| codegen::generate(&md, xml));
+    let version = std::env::var("CARGO_PKG_VERSION").expect("run by cargo");
+    let result = read(&path)
+        .and_then(|md| check_version(&md, &version).map(|()| md))
+        .and_then(|md| codegen::generate(&md, xml));
     match result {
         Ok(code) => {
             let target = Path::new(&out_dir).join("model_description.rs");
             std::fs::write(&target, code).unwrap_or_else(|e| panic!("{}: {e}", target.display()));
         }
         Err(e) => panic!("model description check failed: {e}"),
+    }
+}
+
+/// The FMU's `version` attribute is the workspace's version (one version for
+/// the crates, the FMUs and the wheel): `crate_version` is the crate's
+/// `CARGO_PKG_VERSION`. `build-scripts/set-version` changes both.
+pub fn check_version(md: &ModelDescription, crate_version: &str) -> Result<(), String> {
+    match md.version.as_deref() {
+        Some(v) if v == crate_version => Ok(()),
+        Some(v) => Err(format!(
+            "{}: version=\"{v}\" but the workspace's version is {crate_version} \
+             (Cargo.toml [workspace.package]); build-scripts/set-version sets both",
+            md.model_name
+        )),
+        None => Err(format!(
+            "{}: no version attribute; it must be the workspace's version {crate_version}",
+            md.model_name
+        )),
     }
 }
 
@@ -55,6 +76,23 @@ mod tests {
         let path =
             Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modeldescriptions/PhantomPlant.xml");
         read(&path).unwrap()
+    }
+
+    #[test]
+    fn the_version_must_be_the_workspace_version() {
+        let md = phantom();
+        // The FMU crates' version is the workspace's, as this crate's is.
+        check_version(&md, env!("CARGO_PKG_VERSION")).unwrap();
+        let e = check_version(&md, "9.9.9").unwrap_err();
+        let ours = format!("version=\"{}\"", env!("CARGO_PKG_VERSION"));
+        assert!(e.contains(&ours) && e.contains("9.9.9"), "{e}");
+        let mut none = md.clone();
+        none.version = None;
+        assert!(
+            check_version(&none, "9.9.9")
+                .unwrap_err()
+                .contains("no version")
+        );
     }
 
     #[test]

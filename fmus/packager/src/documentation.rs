@@ -38,6 +38,12 @@ code,pre{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{name}</h1>\n"
             .collect::<Vec<_>>()
             .join(" and ")
     );
+    let _ = writeln!(
+        out,
+        "<p>Licence: MIT OR Apache-2.0 (<a href=\"licenses/LICENSE-MIT\">LICENSE-MIT</a>, \
+<a href=\"licenses/LICENSE-APACHE\">LICENSE-APACHE</a>); what its binaries link in and under \
+which licences: <a href=\"licenses/THIRD-PARTY-NOTICES.md\">THIRD-PARTY-NOTICES.md</a>.</p>"
+    );
     out.push_str(model_html);
     let _ = writeln!(
         out,

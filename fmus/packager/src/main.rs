@@ -1,7 +1,7 @@
 //! `fmu-package`: packages one built FMU.
 //!
 //! ```text
-//! fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --out-dir DIR MODEL...
+//! fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --licenses DIR --out-dir DIR MODEL...
 //! ```
 //!
 //! For each MODEL (a model name) it reads `ROOT/modeldescriptions/MODEL.xml`,
@@ -12,7 +12,11 @@
 //! `documentation/index.html` and `resources/…`; with `--win64-lib-dir` also
 //! `binaries/win64/<model_identifier>.dll` from `WIN64_LIB_DIR/<model
 //! identifier in snake case>.dll` (the crate's cdylib built for Windows).
-//! `ROOT` is the directory that
+//! `documentation/licenses/` (the FMI convention) carries the licence:
+//! `LICENSES/LICENSE-MIT`, `LICENSES/LICENSE-APACHE`, the standard library's
+//! `LICENSES/RUST-STANDARD-LIBRARY.html` and `LICENSES/MODEL.md` as
+//! `THIRD-PARTY-NOTICES.md` (written by build-scripts/third_party_notices.py
+//! from Cargo.lock). `ROOT` is the directory that
 //! holds `modeldescriptions/` and `fmus/` (the workspace, or `tests` for the
 //! test FMUs).
 
@@ -68,7 +72,25 @@ struct LibDirs {
     win64: Option<PathBuf>,
 }
 
-fn package(root: &Path, libs: &LibDirs, out_dir: &Path, model: &str) -> Result<PathBuf, String> {
+/// The files of `documentation/licenses/`: (name in the FMU, name in the
+/// licences directory; `None` for the model's own notice, `MODEL.md`).
+const LICENCE_FILES: [(&str, Option<&str>); 4] = [
+    ("LICENSE-MIT", Some("LICENSE-MIT")),
+    ("LICENSE-APACHE", Some("LICENSE-APACHE")),
+    (
+        "RUST-STANDARD-LIBRARY.html",
+        Some("RUST-STANDARD-LIBRARY.html"),
+    ),
+    ("THIRD-PARTY-NOTICES.md", None),
+];
+
+fn package(
+    root: &Path,
+    libs: &LibDirs,
+    licences: &Path,
+    out_dir: &Path,
+    model: &str,
+) -> Result<PathBuf, String> {
     let xml_path = root.join("modeldescriptions").join(format!("{model}.xml"));
     let md = armc_fmi2_xml::read(&xml_path)?;
     if md.model_name != model {
@@ -78,6 +100,9 @@ fn package(root: &Path, libs: &LibDirs, out_dir: &Path, model: &str) -> Result<P
             md.model_name
         ));
     }
+    // The FMU's version is the packager's, the workspace's (one version).
+    armc_fmi2_xml::check_version(&md, env!("CARGO_PKG_VERSION"))
+        .map_err(|e| format!("{}: {e}", xml_path.display()))?;
     let crate_dir = root.join("fmus").join(snake(model).replace('_', "-"));
     let lib = libs
         .linux64
@@ -120,6 +145,12 @@ fn package(root: &Path, libs: &LibDirs, out_dir: &Path, model: &str) -> Result<P
             false,
         ),
     );
+    for (name, source) in LICENCE_FILES {
+        let path = licences.join(source.map_or_else(|| format!("{model}.md"), str::to_owned));
+        let bytes = read(&path)
+            .map_err(|e| format!("{e} (build-scripts/third_party_notices.py writes it)"))?;
+        entries.insert(format!("documentation/licenses/{name}"), (bytes, false));
+    }
     let resources = crate_dir.join("resources");
     if resources.is_dir() {
         add_dir(&mut entries, &resources, "resources")?;
@@ -132,9 +163,9 @@ fn package(root: &Path, libs: &LibDirs, out_dir: &Path, model: &str) -> Result<P
 }
 
 fn run(args: &[String]) -> Result<(), String> {
-    let usage =
-        "usage: fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --out-dir DIR MODEL...";
+    let usage = "usage: fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --licenses DIR --out-dir DIR MODEL...";
     let (mut root, mut lib_dir, mut out_dir, mut models) = (None, None, None, Vec::new());
+    let mut licences = None;
     let mut win64 = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -148,11 +179,14 @@ fn run(args: &[String]) -> Result<(), String> {
             "--lib-dir" => lib_dir = Some(PathBuf::from(value()?)),
             "--win64-lib-dir" => win64 = Some(PathBuf::from(value()?)),
             "--out-dir" => out_dir = Some(PathBuf::from(value()?)),
+            "--licenses" => licences = Some(PathBuf::from(value()?)),
             s if s.starts_with("--") => return Err(format!("unknown option {s}; {usage}")),
             s => models.push(s.to_owned()),
         }
     }
-    let (Some(root), Some(lib_dir), Some(out_dir)) = (root, lib_dir, out_dir) else {
+    let (Some(root), Some(lib_dir), Some(out_dir), Some(licences)) =
+        (root, lib_dir, out_dir, licences)
+    else {
         return Err(usage.to_owned());
     };
     if models.is_empty() {
@@ -163,7 +197,8 @@ fn run(args: &[String]) -> Result<(), String> {
         win64,
     };
     for m in models {
-        let out = package(&root, &libs, &out_dir, &m).map_err(|e| format!("{m}: {e}"))?;
+        let out =
+            package(&root, &libs, &licences, &out_dir, &m).map_err(|e| format!("{m}: {e}"))?;
         println!("{}", out.display());
     }
     Ok(())
