@@ -83,1804 +83,1804 @@
     <ScalarVariable name="cardiacPhase" valueReference="13" causality="output" variability="continuous" initial="calculated" description="Ground truth: cardiac phase, 0 at the R peak, 2 pi at the next">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX1" valueReference="14" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 1 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX1" valueReference="14" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 1 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX2" valueReference="15" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 2 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX2" valueReference="15" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 2 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX3" valueReference="16" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 3 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX3" valueReference="16" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 3 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX4" valueReference="17" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 4 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX4" valueReference="17" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 4 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX5" valueReference="18" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 5 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX5" valueReference="18" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 5 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX6" valueReference="19" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 6 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX6" valueReference="19" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 6 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX7" valueReference="20" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 7 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX7" valueReference="20" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 7 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX8" valueReference="21" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 8 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX8" valueReference="21" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 8 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX9" valueReference="22" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 9 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX9" valueReference="22" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 9 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX10" valueReference="23" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 10 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX10" valueReference="23" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 10 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX11" valueReference="24" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 11 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX11" valueReference="24" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 11 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX12" valueReference="25" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 12 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX12" valueReference="25" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 12 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX13" valueReference="26" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 13 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX13" valueReference="26" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 13 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX14" valueReference="27" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 14 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX14" valueReference="27" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 14 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX15" valueReference="28" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 15 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX15" valueReference="28" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 15 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX16" valueReference="29" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 16 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX16" valueReference="29" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 16 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX17" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 17 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX17" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 17 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX18" valueReference="31" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 18 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX18" valueReference="31" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 18 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX19" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 19 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX19" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 19 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX20" valueReference="33" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 20 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX20" valueReference="33" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 20 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX21" valueReference="34" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 21 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX21" valueReference="34" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 21 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX22" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 22 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX22" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 22 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX23" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 23 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX23" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 23 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX24" valueReference="37" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 24 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX24" valueReference="37" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 24 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX25" valueReference="38" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 25 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX25" valueReference="38" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 25 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX26" valueReference="39" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 26 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX26" valueReference="39" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 26 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX27" valueReference="40" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 27 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX27" valueReference="40" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 27 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX28" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 28 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX28" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 28 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX29" valueReference="42" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 29 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX29" valueReference="42" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 29 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX30" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 30 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX30" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 30 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX31" valueReference="44" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 31 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX31" valueReference="44" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 31 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX32" valueReference="45" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 32 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX32" valueReference="45" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 32 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX33" valueReference="46" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 33 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX33" valueReference="46" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 33 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX34" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 34 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX34" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 34 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX35" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 35 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX35" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 35 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX36" valueReference="49" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 36 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX36" valueReference="49" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 36 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX37" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 37 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX37" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 37 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX38" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 38 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX38" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 38 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX39" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 39 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX39" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 39 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX40" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 40 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX40" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 40 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX41" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 41 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX41" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 41 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX42" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 42 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX42" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 42 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX43" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 43 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX43" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 43 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX44" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 44 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX44" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 44 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX45" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 45 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX45" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 45 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX46" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 46 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX46" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 46 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX47" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 47 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX47" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 47 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX48" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 48 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX48" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 48 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX49" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 49 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX49" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 49 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX50" valueReference="63" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 50 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX50" valueReference="63" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 50 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX51" valueReference="64" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 51 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX51" valueReference="64" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 51 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX52" valueReference="65" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 52 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX52" valueReference="65" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 52 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX53" valueReference="66" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 53 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX53" valueReference="66" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 53 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX54" valueReference="67" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 54 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX54" valueReference="67" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 54 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX55" valueReference="68" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 55 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX55" valueReference="68" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 55 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX56" valueReference="69" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 56 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX56" valueReference="69" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 56 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX57" valueReference="70" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 57 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX57" valueReference="70" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 57 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX58" valueReference="71" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 58 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX58" valueReference="71" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 58 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX59" valueReference="72" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 59 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX59" valueReference="72" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 59 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX60" valueReference="73" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 60 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX60" valueReference="73" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 60 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX61" valueReference="74" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 61 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX61" valueReference="74" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 61 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX62" valueReference="75" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 62 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX62" valueReference="75" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 62 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX63" valueReference="76" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 63 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX63" valueReference="76" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 63 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX64" valueReference="77" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 64 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX64" valueReference="77" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 64 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX65" valueReference="78" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 65 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX65" valueReference="78" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 65 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX66" valueReference="79" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 66 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX66" valueReference="79" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 66 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX67" valueReference="80" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 67 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX67" valueReference="80" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 67 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX68" valueReference="81" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 68 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX68" valueReference="81" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 68 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX69" valueReference="82" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 69 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX69" valueReference="82" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 69 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX70" valueReference="83" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 70 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX70" valueReference="83" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 70 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX71" valueReference="84" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 71 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX71" valueReference="84" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 71 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX72" valueReference="85" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 72 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX72" valueReference="85" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 72 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX73" valueReference="86" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 73 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX73" valueReference="86" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 73 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX74" valueReference="87" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 74 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX74" valueReference="87" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 74 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX75" valueReference="88" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 75 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX75" valueReference="88" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 75 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX76" valueReference="89" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 76 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX76" valueReference="89" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 76 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX77" valueReference="90" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 77 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX77" valueReference="90" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 77 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX78" valueReference="91" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 78 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX78" valueReference="91" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 78 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX79" valueReference="92" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 79 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX79" valueReference="92" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 79 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX80" valueReference="93" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 80 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX80" valueReference="93" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 80 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX81" valueReference="94" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 81 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX81" valueReference="94" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 81 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX82" valueReference="95" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 82 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX82" valueReference="95" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 82 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX83" valueReference="96" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 83 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX83" valueReference="96" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 83 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX84" valueReference="97" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 84 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX84" valueReference="97" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 84 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX85" valueReference="98" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 85 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX85" valueReference="98" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 85 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX86" valueReference="99" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 86 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX86" valueReference="99" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 86 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX87" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 87 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX87" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 87 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX88" valueReference="101" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 88 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX88" valueReference="101" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 88 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX89" valueReference="102" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 89 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX89" valueReference="102" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 89 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX90" valueReference="103" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 90 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX90" valueReference="103" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 90 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX91" valueReference="104" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 91 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX91" valueReference="104" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 91 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX92" valueReference="105" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 92 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX92" valueReference="105" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 92 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX93" valueReference="106" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 93 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX93" valueReference="106" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 93 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX94" valueReference="107" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 94 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX94" valueReference="107" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 94 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX95" valueReference="108" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 95 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX95" valueReference="108" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 95 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX96" valueReference="109" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 96 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX96" valueReference="109" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 96 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX97" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 97 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX97" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 97 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX98" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 98 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX98" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 98 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX99" valueReference="112" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 99 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX99" valueReference="112" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 99 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX100" valueReference="113" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 100 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX100" valueReference="113" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 100 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX101" valueReference="114" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 101 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX101" valueReference="114" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 101 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX102" valueReference="115" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 102 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX102" valueReference="115" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 102 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX103" valueReference="116" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 103 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX103" valueReference="116" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 103 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX104" valueReference="117" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 104 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX104" valueReference="117" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 104 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX105" valueReference="118" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 105 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX105" valueReference="118" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 105 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX106" valueReference="119" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 106 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX106" valueReference="119" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 106 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX107" valueReference="120" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 107 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX107" valueReference="120" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 107 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX108" valueReference="121" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 108 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX108" valueReference="121" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 108 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX109" valueReference="122" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 109 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX109" valueReference="122" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 109 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX110" valueReference="123" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 110 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX110" valueReference="123" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 110 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX111" valueReference="124" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 111 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX111" valueReference="124" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 111 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX112" valueReference="125" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 112 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX112" valueReference="125" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 112 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX113" valueReference="126" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 113 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX113" valueReference="126" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 113 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX114" valueReference="127" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 114 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX114" valueReference="127" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 114 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX115" valueReference="128" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 115 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX115" valueReference="128" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 115 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX116" valueReference="129" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 116 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX116" valueReference="129" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 116 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX117" valueReference="130" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 117 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX117" valueReference="130" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 117 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX118" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 118 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX118" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 118 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX119" valueReference="132" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 119 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX119" valueReference="132" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 119 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX120" valueReference="133" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 120 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX120" valueReference="133" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 120 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX121" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 121 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX121" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 121 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX122" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 122 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX122" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 122 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX123" valueReference="136" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 123 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX123" valueReference="136" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 123 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX124" valueReference="137" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 124 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX124" valueReference="137" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 124 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX125" valueReference="138" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 125 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX125" valueReference="138" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 125 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX126" valueReference="139" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 126 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX126" valueReference="139" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 126 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX127" valueReference="140" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 127 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX127" valueReference="140" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 127 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX128" valueReference="141" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 128 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX128" valueReference="141" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 128 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX129" valueReference="142" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 129 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX129" valueReference="142" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 129 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX130" valueReference="143" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 130 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX130" valueReference="143" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 130 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX131" valueReference="144" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 131 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX131" valueReference="144" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 131 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX132" valueReference="145" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 132 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX132" valueReference="145" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 132 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX133" valueReference="146" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 133 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX133" valueReference="146" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 133 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX134" valueReference="147" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 134 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX134" valueReference="147" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 134 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX135" valueReference="148" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 135 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX135" valueReference="148" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 135 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX136" valueReference="149" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 136 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX136" valueReference="149" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 136 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX137" valueReference="150" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 137 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX137" valueReference="150" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 137 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX138" valueReference="151" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 138 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX138" valueReference="151" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 138 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX139" valueReference="152" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 139 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX139" valueReference="152" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 139 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX140" valueReference="153" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 140 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX140" valueReference="153" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 140 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX141" valueReference="154" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 141 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX141" valueReference="154" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 141 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX142" valueReference="155" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 142 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX142" valueReference="155" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 142 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX143" valueReference="156" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 143 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX143" valueReference="156" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 143 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX144" valueReference="157" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 144 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX144" valueReference="157" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 144 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX145" valueReference="158" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 145 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX145" valueReference="158" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 145 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX146" valueReference="159" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 146 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX146" valueReference="159" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 146 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX147" valueReference="160" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 147 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX147" valueReference="160" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 147 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX148" valueReference="161" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 148 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX148" valueReference="161" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 148 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX149" valueReference="162" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 149 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX149" valueReference="162" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 149 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX150" valueReference="163" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 150 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX150" valueReference="163" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 150 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX151" valueReference="164" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 151 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX151" valueReference="164" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 151 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX152" valueReference="165" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 152 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX152" valueReference="165" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 152 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX153" valueReference="166" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 153 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX153" valueReference="166" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 153 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX154" valueReference="167" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 154 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX154" valueReference="167" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 154 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX155" valueReference="168" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 155 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX155" valueReference="168" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 155 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX156" valueReference="169" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 156 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX156" valueReference="169" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 156 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX157" valueReference="170" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 157 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX157" valueReference="170" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 157 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX158" valueReference="171" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 158 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX158" valueReference="171" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 158 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX159" valueReference="172" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 159 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX159" valueReference="172" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 159 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX160" valueReference="173" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 160 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX160" valueReference="173" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 160 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX161" valueReference="174" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 161 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX161" valueReference="174" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 161 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX162" valueReference="175" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 162 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX162" valueReference="175" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 162 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX163" valueReference="176" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 163 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX163" valueReference="176" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 163 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX164" valueReference="177" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 164 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX164" valueReference="177" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 164 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX165" valueReference="178" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 165 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX165" valueReference="178" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 165 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX166" valueReference="179" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 166 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX166" valueReference="179" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 166 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX167" valueReference="180" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 167 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX167" valueReference="180" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 167 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX168" valueReference="181" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 168 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX168" valueReference="181" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 168 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX169" valueReference="182" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 169 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX169" valueReference="182" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 169 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX170" valueReference="183" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 170 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX170" valueReference="183" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 170 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX171" valueReference="184" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 171 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX171" valueReference="184" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 171 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX172" valueReference="185" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 172 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX172" valueReference="185" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 172 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX173" valueReference="186" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 173 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX173" valueReference="186" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 173 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX174" valueReference="187" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 174 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX174" valueReference="187" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 174 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX175" valueReference="188" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 175 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX175" valueReference="188" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 175 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX176" valueReference="189" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 176 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX176" valueReference="189" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 176 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX177" valueReference="190" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 177 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX177" valueReference="190" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 177 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX178" valueReference="191" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 178 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX178" valueReference="191" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 178 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX179" valueReference="192" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 179 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX179" valueReference="192" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 179 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX180" valueReference="193" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 180 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX180" valueReference="193" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 180 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX181" valueReference="194" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 181 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX181" valueReference="194" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 181 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX182" valueReference="195" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 182 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX182" valueReference="195" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 182 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX183" valueReference="196" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 183 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX183" valueReference="196" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 183 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX184" valueReference="197" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 184 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX184" valueReference="197" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 184 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX185" valueReference="198" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 185 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX185" valueReference="198" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 185 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX186" valueReference="199" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 186 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX186" valueReference="199" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 186 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX187" valueReference="200" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 187 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX187" valueReference="200" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 187 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX188" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 188 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX188" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 188 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX189" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 189 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX189" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 189 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX190" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 190 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX190" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 190 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX191" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 191 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX191" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 191 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX192" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 192 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX192" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 192 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX193" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 193 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX193" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 193 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX194" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 194 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX194" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 194 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX195" valueReference="208" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 195 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX195" valueReference="208" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 195 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX196" valueReference="209" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 196 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX196" valueReference="209" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 196 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX197" valueReference="210" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 197 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX197" valueReference="210" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 197 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX198" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 198 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX198" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 198 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX199" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 199 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX199" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 199 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewX200" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position x at t + 200 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewX200" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Preview: position x at t + 200 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY1" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 1 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY1" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 1 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY2" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 2 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY2" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 2 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY3" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 3 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY3" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 3 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY4" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 4 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY4" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 4 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY5" valueReference="218" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 5 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY5" valueReference="218" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 5 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY6" valueReference="219" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 6 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY6" valueReference="219" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 6 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY7" valueReference="220" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 7 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY7" valueReference="220" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 7 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY8" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 8 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY8" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 8 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY9" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 9 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY9" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 9 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY10" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 10 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY10" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 10 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY11" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 11 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY11" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 11 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY12" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 12 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY12" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 12 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY13" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 13 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY13" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 13 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY14" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 14 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY14" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 14 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY15" valueReference="228" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 15 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY15" valueReference="228" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 15 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY16" valueReference="229" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 16 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY16" valueReference="229" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 16 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY17" valueReference="230" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 17 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY17" valueReference="230" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 17 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY18" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 18 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY18" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 18 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY19" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 19 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY19" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 19 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY20" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 20 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY20" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 20 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY21" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 21 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY21" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 21 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY22" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 22 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY22" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 22 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY23" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 23 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY23" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 23 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY24" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 24 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY24" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 24 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY25" valueReference="238" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 25 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY25" valueReference="238" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 25 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY26" valueReference="239" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 26 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY26" valueReference="239" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 26 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY27" valueReference="240" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 27 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY27" valueReference="240" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 27 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY28" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 28 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY28" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 28 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY29" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 29 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY29" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 29 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY30" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 30 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY30" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 30 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY31" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 31 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY31" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 31 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY32" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 32 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY32" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 32 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY33" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 33 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY33" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 33 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY34" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 34 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY34" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 34 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY35" valueReference="248" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 35 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY35" valueReference="248" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 35 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY36" valueReference="249" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 36 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY36" valueReference="249" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 36 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY37" valueReference="250" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 37 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY37" valueReference="250" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 37 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY38" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 38 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY38" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 38 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY39" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 39 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY39" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 39 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY40" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 40 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY40" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 40 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY41" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 41 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY41" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 41 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY42" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 42 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY42" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 42 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY43" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 43 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY43" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 43 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY44" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 44 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY44" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 44 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY45" valueReference="258" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 45 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY45" valueReference="258" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 45 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY46" valueReference="259" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 46 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY46" valueReference="259" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 46 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY47" valueReference="260" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 47 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY47" valueReference="260" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 47 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY48" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 48 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY48" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 48 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY49" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 49 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY49" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 49 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY50" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 50 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY50" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 50 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY51" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 51 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY51" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 51 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY52" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 52 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY52" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 52 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY53" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 53 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY53" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 53 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY54" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 54 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY54" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 54 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY55" valueReference="268" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 55 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY55" valueReference="268" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 55 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY56" valueReference="269" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 56 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY56" valueReference="269" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 56 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY57" valueReference="270" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 57 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY57" valueReference="270" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 57 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY58" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 58 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY58" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 58 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY59" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 59 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY59" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 59 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY60" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 60 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY60" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 60 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY61" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 61 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY61" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 61 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY62" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 62 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY62" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 62 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY63" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 63 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY63" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 63 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY64" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 64 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY64" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 64 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY65" valueReference="278" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 65 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY65" valueReference="278" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 65 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY66" valueReference="279" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 66 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY66" valueReference="279" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 66 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY67" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 67 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY67" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 67 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY68" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 68 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY68" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 68 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY69" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 69 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY69" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 69 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY70" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 70 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY70" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 70 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY71" valueReference="284" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 71 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY71" valueReference="284" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 71 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY72" valueReference="285" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 72 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY72" valueReference="285" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 72 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY73" valueReference="286" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 73 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY73" valueReference="286" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 73 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY74" valueReference="287" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 74 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY74" valueReference="287" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 74 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY75" valueReference="288" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 75 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY75" valueReference="288" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 75 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY76" valueReference="289" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 76 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY76" valueReference="289" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 76 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY77" valueReference="290" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 77 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY77" valueReference="290" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 77 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY78" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 78 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY78" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 78 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY79" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 79 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY79" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 79 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY80" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 80 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY80" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 80 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY81" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 81 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY81" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 81 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY82" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 82 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY82" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 82 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY83" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 83 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY83" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 83 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY84" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 84 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY84" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 84 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY85" valueReference="298" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 85 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY85" valueReference="298" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 85 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY86" valueReference="299" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 86 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY86" valueReference="299" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 86 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY87" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 87 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY87" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 87 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY88" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 88 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY88" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 88 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY89" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 89 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY89" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 89 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY90" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 90 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY90" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 90 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY91" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 91 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY91" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 91 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY92" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 92 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY92" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 92 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY93" valueReference="306" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 93 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY93" valueReference="306" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 93 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY94" valueReference="307" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 94 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY94" valueReference="307" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 94 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY95" valueReference="308" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 95 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY95" valueReference="308" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 95 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY96" valueReference="309" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 96 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY96" valueReference="309" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 96 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY97" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 97 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY97" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 97 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY98" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 98 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY98" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 98 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY99" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 99 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY99" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 99 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY100" valueReference="313" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 100 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY100" valueReference="313" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 100 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY101" valueReference="314" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 101 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY101" valueReference="314" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 101 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY102" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 102 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY102" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 102 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY103" valueReference="316" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 103 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY103" valueReference="316" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 103 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY104" valueReference="317" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 104 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY104" valueReference="317" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 104 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY105" valueReference="318" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 105 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY105" valueReference="318" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 105 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY106" valueReference="319" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 106 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY106" valueReference="319" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 106 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY107" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 107 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY107" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 107 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY108" valueReference="321" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 108 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY108" valueReference="321" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 108 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY109" valueReference="322" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 109 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY109" valueReference="322" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 109 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY110" valueReference="323" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 110 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY110" valueReference="323" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 110 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY111" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 111 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY111" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 111 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY112" valueReference="325" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 112 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY112" valueReference="325" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 112 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY113" valueReference="326" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 113 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY113" valueReference="326" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 113 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY114" valueReference="327" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 114 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY114" valueReference="327" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 114 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY115" valueReference="328" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 115 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY115" valueReference="328" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 115 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY116" valueReference="329" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 116 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY116" valueReference="329" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 116 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY117" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 117 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY117" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 117 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY118" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 118 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY118" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 118 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY119" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 119 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY119" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 119 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY120" valueReference="333" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 120 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY120" valueReference="333" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 120 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY121" valueReference="334" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 121 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY121" valueReference="334" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 121 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY122" valueReference="335" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 122 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY122" valueReference="335" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 122 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY123" valueReference="336" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 123 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY123" valueReference="336" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 123 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY124" valueReference="337" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 124 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY124" valueReference="337" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 124 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY125" valueReference="338" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 125 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY125" valueReference="338" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 125 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY126" valueReference="339" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 126 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY126" valueReference="339" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 126 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY127" valueReference="340" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 127 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY127" valueReference="340" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 127 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY128" valueReference="341" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 128 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY128" valueReference="341" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 128 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY129" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 129 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY129" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 129 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY130" valueReference="343" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 130 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY130" valueReference="343" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 130 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY131" valueReference="344" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 131 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY131" valueReference="344" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 131 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY132" valueReference="345" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 132 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY132" valueReference="345" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 132 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY133" valueReference="346" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 133 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY133" valueReference="346" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 133 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY134" valueReference="347" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 134 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY134" valueReference="347" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 134 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY135" valueReference="348" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 135 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY135" valueReference="348" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 135 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY136" valueReference="349" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 136 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY136" valueReference="349" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 136 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY137" valueReference="350" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 137 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY137" valueReference="350" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 137 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY138" valueReference="351" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 138 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY138" valueReference="351" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 138 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY139" valueReference="352" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 139 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY139" valueReference="352" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 139 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY140" valueReference="353" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 140 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY140" valueReference="353" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 140 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY141" valueReference="354" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 141 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY141" valueReference="354" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 141 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY142" valueReference="355" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 142 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY142" valueReference="355" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 142 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY143" valueReference="356" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 143 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY143" valueReference="356" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 143 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY144" valueReference="357" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 144 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY144" valueReference="357" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 144 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY145" valueReference="358" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 145 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY145" valueReference="358" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 145 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY146" valueReference="359" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 146 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY146" valueReference="359" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 146 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY147" valueReference="360" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 147 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY147" valueReference="360" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 147 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY148" valueReference="361" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 148 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY148" valueReference="361" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 148 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY149" valueReference="362" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 149 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY149" valueReference="362" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 149 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY150" valueReference="363" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 150 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY150" valueReference="363" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 150 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY151" valueReference="364" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 151 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY151" valueReference="364" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 151 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY152" valueReference="365" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 152 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY152" valueReference="365" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 152 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY153" valueReference="366" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 153 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY153" valueReference="366" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 153 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY154" valueReference="367" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 154 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY154" valueReference="367" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 154 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY155" valueReference="368" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 155 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY155" valueReference="368" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 155 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY156" valueReference="369" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 156 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY156" valueReference="369" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 156 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY157" valueReference="370" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 157 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY157" valueReference="370" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 157 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY158" valueReference="371" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 158 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY158" valueReference="371" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 158 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY159" valueReference="372" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 159 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY159" valueReference="372" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 159 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY160" valueReference="373" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 160 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY160" valueReference="373" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 160 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY161" valueReference="374" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 161 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY161" valueReference="374" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 161 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY162" valueReference="375" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 162 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY162" valueReference="375" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 162 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY163" valueReference="376" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 163 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY163" valueReference="376" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 163 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY164" valueReference="377" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 164 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY164" valueReference="377" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 164 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY165" valueReference="378" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 165 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY165" valueReference="378" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 165 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY166" valueReference="379" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 166 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY166" valueReference="379" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 166 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY167" valueReference="380" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 167 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY167" valueReference="380" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 167 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY168" valueReference="381" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 168 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY168" valueReference="381" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 168 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY169" valueReference="382" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 169 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY169" valueReference="382" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 169 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY170" valueReference="383" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 170 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY170" valueReference="383" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 170 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY171" valueReference="384" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 171 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY171" valueReference="384" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 171 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY172" valueReference="385" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 172 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY172" valueReference="385" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 172 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY173" valueReference="386" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 173 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY173" valueReference="386" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 173 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY174" valueReference="387" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 174 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY174" valueReference="387" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 174 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY175" valueReference="388" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 175 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY175" valueReference="388" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 175 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY176" valueReference="389" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 176 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY176" valueReference="389" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 176 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY177" valueReference="390" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 177 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY177" valueReference="390" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 177 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY178" valueReference="391" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 178 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY178" valueReference="391" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 178 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY179" valueReference="392" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 179 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY179" valueReference="392" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 179 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY180" valueReference="393" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 180 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY180" valueReference="393" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 180 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY181" valueReference="394" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 181 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY181" valueReference="394" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 181 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY182" valueReference="395" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 182 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY182" valueReference="395" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 182 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY183" valueReference="396" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 183 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY183" valueReference="396" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 183 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY184" valueReference="397" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 184 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY184" valueReference="397" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 184 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY185" valueReference="398" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 185 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY185" valueReference="398" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 185 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY186" valueReference="399" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 186 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY186" valueReference="399" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 186 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY187" valueReference="400" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 187 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY187" valueReference="400" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 187 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY188" valueReference="401" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 188 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY188" valueReference="401" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 188 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY189" valueReference="402" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 189 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY189" valueReference="402" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 189 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY190" valueReference="403" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 190 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY190" valueReference="403" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 190 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY191" valueReference="404" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 191 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY191" valueReference="404" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 191 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY192" valueReference="405" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 192 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY192" valueReference="405" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 192 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY193" valueReference="406" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 193 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY193" valueReference="406" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 193 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY194" valueReference="407" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 194 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY194" valueReference="407" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 194 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY195" valueReference="408" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 195 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY195" valueReference="408" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 195 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY196" valueReference="409" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 196 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY196" valueReference="409" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 196 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY197" valueReference="410" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 197 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY197" valueReference="410" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 197 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY198" valueReference="411" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 198 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY198" valueReference="411" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 198 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY199" valueReference="412" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 199 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY199" valueReference="412" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 199 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewY200" valueReference="413" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position y at t + 200 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewY200" valueReference="413" causality="output" variability="continuous" initial="calculated" description="Preview: position y at t + 200 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ1" valueReference="414" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 1 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ1" valueReference="414" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 1 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ2" valueReference="415" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 2 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ2" valueReference="415" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 2 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ3" valueReference="416" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 3 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ3" valueReference="416" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 3 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ4" valueReference="417" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 4 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ4" valueReference="417" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 4 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ5" valueReference="418" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 5 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ5" valueReference="418" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 5 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ6" valueReference="419" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 6 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ6" valueReference="419" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 6 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ7" valueReference="420" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 7 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ7" valueReference="420" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 7 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ8" valueReference="421" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 8 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ8" valueReference="421" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 8 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ9" valueReference="422" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 9 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ9" valueReference="422" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 9 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ10" valueReference="423" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 10 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ10" valueReference="423" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 10 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ11" valueReference="424" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 11 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ11" valueReference="424" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 11 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ12" valueReference="425" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 12 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ12" valueReference="425" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 12 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ13" valueReference="426" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 13 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ13" valueReference="426" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 13 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ14" valueReference="427" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 14 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ14" valueReference="427" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 14 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ15" valueReference="428" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 15 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ15" valueReference="428" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 15 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ16" valueReference="429" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 16 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ16" valueReference="429" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 16 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ17" valueReference="430" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 17 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ17" valueReference="430" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 17 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ18" valueReference="431" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 18 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ18" valueReference="431" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 18 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ19" valueReference="432" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 19 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ19" valueReference="432" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 19 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ20" valueReference="433" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 20 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ20" valueReference="433" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 20 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ21" valueReference="434" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 21 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ21" valueReference="434" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 21 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ22" valueReference="435" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 22 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ22" valueReference="435" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 22 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ23" valueReference="436" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 23 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ23" valueReference="436" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 23 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ24" valueReference="437" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 24 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ24" valueReference="437" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 24 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ25" valueReference="438" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 25 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ25" valueReference="438" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 25 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ26" valueReference="439" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 26 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ26" valueReference="439" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 26 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ27" valueReference="440" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 27 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ27" valueReference="440" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 27 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ28" valueReference="441" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 28 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ28" valueReference="441" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 28 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ29" valueReference="442" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 29 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ29" valueReference="442" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 29 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ30" valueReference="443" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 30 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ30" valueReference="443" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 30 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ31" valueReference="444" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 31 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ31" valueReference="444" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 31 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ32" valueReference="445" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 32 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ32" valueReference="445" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 32 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ33" valueReference="446" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 33 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ33" valueReference="446" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 33 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ34" valueReference="447" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 34 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ34" valueReference="447" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 34 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ35" valueReference="448" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 35 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ35" valueReference="448" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 35 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ36" valueReference="449" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 36 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ36" valueReference="449" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 36 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ37" valueReference="450" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 37 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ37" valueReference="450" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 37 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ38" valueReference="451" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 38 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ38" valueReference="451" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 38 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ39" valueReference="452" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 39 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ39" valueReference="452" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 39 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ40" valueReference="453" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 40 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ40" valueReference="453" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 40 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ41" valueReference="454" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 41 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ41" valueReference="454" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 41 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ42" valueReference="455" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 42 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ42" valueReference="455" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 42 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ43" valueReference="456" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 43 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ43" valueReference="456" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 43 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ44" valueReference="457" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 44 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ44" valueReference="457" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 44 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ45" valueReference="458" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 45 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ45" valueReference="458" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 45 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ46" valueReference="459" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 46 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ46" valueReference="459" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 46 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ47" valueReference="460" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 47 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ47" valueReference="460" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 47 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ48" valueReference="461" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 48 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ48" valueReference="461" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 48 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ49" valueReference="462" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 49 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ49" valueReference="462" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 49 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ50" valueReference="463" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 50 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ50" valueReference="463" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 50 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ51" valueReference="464" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 51 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ51" valueReference="464" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 51 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ52" valueReference="465" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 52 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ52" valueReference="465" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 52 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ53" valueReference="466" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 53 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ53" valueReference="466" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 53 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ54" valueReference="467" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 54 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ54" valueReference="467" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 54 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ55" valueReference="468" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 55 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ55" valueReference="468" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 55 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ56" valueReference="469" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 56 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ56" valueReference="469" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 56 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ57" valueReference="470" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 57 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ57" valueReference="470" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 57 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ58" valueReference="471" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 58 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ58" valueReference="471" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 58 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ59" valueReference="472" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 59 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ59" valueReference="472" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 59 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ60" valueReference="473" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 60 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ60" valueReference="473" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 60 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ61" valueReference="474" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 61 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ61" valueReference="474" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 61 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ62" valueReference="475" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 62 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ62" valueReference="475" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 62 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ63" valueReference="476" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 63 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ63" valueReference="476" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 63 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ64" valueReference="477" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 64 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ64" valueReference="477" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 64 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ65" valueReference="478" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 65 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ65" valueReference="478" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 65 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ66" valueReference="479" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 66 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ66" valueReference="479" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 66 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ67" valueReference="480" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 67 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ67" valueReference="480" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 67 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ68" valueReference="481" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 68 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ68" valueReference="481" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 68 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ69" valueReference="482" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 69 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ69" valueReference="482" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 69 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ70" valueReference="483" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 70 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ70" valueReference="483" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 70 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ71" valueReference="484" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 71 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ71" valueReference="484" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 71 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ72" valueReference="485" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 72 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ72" valueReference="485" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 72 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ73" valueReference="486" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 73 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ73" valueReference="486" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 73 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ74" valueReference="487" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 74 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ74" valueReference="487" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 74 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ75" valueReference="488" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 75 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ75" valueReference="488" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 75 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ76" valueReference="489" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 76 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ76" valueReference="489" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 76 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ77" valueReference="490" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 77 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ77" valueReference="490" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 77 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ78" valueReference="491" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 78 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ78" valueReference="491" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 78 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ79" valueReference="492" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 79 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ79" valueReference="492" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 79 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ80" valueReference="493" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 80 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ80" valueReference="493" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 80 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ81" valueReference="494" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 81 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ81" valueReference="494" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 81 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ82" valueReference="495" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 82 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ82" valueReference="495" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 82 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ83" valueReference="496" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 83 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ83" valueReference="496" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 83 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ84" valueReference="497" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 84 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ84" valueReference="497" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 84 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ85" valueReference="498" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 85 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ85" valueReference="498" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 85 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ86" valueReference="499" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 86 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ86" valueReference="499" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 86 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ87" valueReference="500" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 87 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ87" valueReference="500" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 87 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ88" valueReference="501" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 88 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ88" valueReference="501" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 88 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ89" valueReference="502" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 89 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ89" valueReference="502" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 89 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ90" valueReference="503" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 90 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ90" valueReference="503" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 90 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ91" valueReference="504" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 91 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ91" valueReference="504" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 91 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ92" valueReference="505" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 92 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ92" valueReference="505" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 92 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ93" valueReference="506" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 93 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ93" valueReference="506" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 93 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ94" valueReference="507" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 94 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ94" valueReference="507" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 94 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ95" valueReference="508" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 95 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ95" valueReference="508" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 95 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ96" valueReference="509" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 96 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ96" valueReference="509" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 96 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ97" valueReference="510" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 97 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ97" valueReference="510" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 97 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ98" valueReference="511" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 98 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ98" valueReference="511" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 98 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ99" valueReference="512" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 99 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ99" valueReference="512" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 99 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ100" valueReference="513" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 100 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ100" valueReference="513" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 100 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ101" valueReference="514" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 101 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ101" valueReference="514" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 101 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ102" valueReference="515" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 102 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ102" valueReference="515" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 102 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ103" valueReference="516" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 103 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ103" valueReference="516" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 103 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ104" valueReference="517" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 104 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ104" valueReference="517" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 104 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ105" valueReference="518" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 105 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ105" valueReference="518" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 105 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ106" valueReference="519" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 106 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ106" valueReference="519" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 106 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ107" valueReference="520" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 107 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ107" valueReference="520" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 107 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ108" valueReference="521" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 108 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ108" valueReference="521" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 108 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ109" valueReference="522" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 109 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ109" valueReference="522" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 109 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ110" valueReference="523" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 110 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ110" valueReference="523" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 110 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ111" valueReference="524" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 111 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ111" valueReference="524" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 111 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ112" valueReference="525" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 112 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ112" valueReference="525" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 112 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ113" valueReference="526" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 113 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ113" valueReference="526" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 113 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ114" valueReference="527" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 114 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ114" valueReference="527" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 114 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ115" valueReference="528" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 115 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ115" valueReference="528" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 115 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ116" valueReference="529" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 116 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ116" valueReference="529" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 116 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ117" valueReference="530" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 117 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ117" valueReference="530" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 117 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ118" valueReference="531" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 118 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ118" valueReference="531" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 118 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ119" valueReference="532" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 119 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ119" valueReference="532" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 119 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ120" valueReference="533" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 120 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ120" valueReference="533" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 120 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ121" valueReference="534" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 121 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ121" valueReference="534" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 121 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ122" valueReference="535" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 122 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ122" valueReference="535" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 122 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ123" valueReference="536" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 123 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ123" valueReference="536" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 123 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ124" valueReference="537" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 124 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ124" valueReference="537" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 124 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ125" valueReference="538" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 125 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ125" valueReference="538" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 125 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ126" valueReference="539" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 126 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ126" valueReference="539" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 126 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ127" valueReference="540" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 127 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ127" valueReference="540" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 127 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ128" valueReference="541" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 128 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ128" valueReference="541" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 128 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ129" valueReference="542" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 129 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ129" valueReference="542" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 129 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ130" valueReference="543" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 130 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ130" valueReference="543" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 130 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ131" valueReference="544" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 131 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ131" valueReference="544" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 131 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ132" valueReference="545" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 132 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ132" valueReference="545" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 132 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ133" valueReference="546" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 133 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ133" valueReference="546" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 133 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ134" valueReference="547" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 134 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ134" valueReference="547" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 134 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ135" valueReference="548" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 135 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ135" valueReference="548" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 135 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ136" valueReference="549" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 136 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ136" valueReference="549" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 136 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ137" valueReference="550" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 137 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ137" valueReference="550" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 137 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ138" valueReference="551" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 138 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ138" valueReference="551" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 138 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ139" valueReference="552" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 139 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ139" valueReference="552" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 139 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ140" valueReference="553" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 140 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ140" valueReference="553" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 140 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ141" valueReference="554" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 141 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ141" valueReference="554" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 141 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ142" valueReference="555" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 142 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ142" valueReference="555" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 142 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ143" valueReference="556" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 143 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ143" valueReference="556" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 143 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ144" valueReference="557" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 144 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ144" valueReference="557" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 144 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ145" valueReference="558" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 145 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ145" valueReference="558" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 145 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ146" valueReference="559" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 146 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ146" valueReference="559" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 146 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ147" valueReference="560" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 147 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ147" valueReference="560" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 147 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ148" valueReference="561" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 148 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ148" valueReference="561" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 148 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ149" valueReference="562" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 149 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ149" valueReference="562" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 149 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ150" valueReference="563" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 150 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ150" valueReference="563" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 150 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ151" valueReference="564" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 151 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ151" valueReference="564" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 151 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ152" valueReference="565" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 152 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ152" valueReference="565" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 152 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ153" valueReference="566" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 153 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ153" valueReference="566" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 153 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ154" valueReference="567" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 154 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ154" valueReference="567" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 154 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ155" valueReference="568" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 155 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ155" valueReference="568" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 155 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ156" valueReference="569" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 156 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ156" valueReference="569" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 156 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ157" valueReference="570" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 157 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ157" valueReference="570" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 157 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ158" valueReference="571" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 158 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ158" valueReference="571" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 158 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ159" valueReference="572" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 159 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ159" valueReference="572" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 159 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ160" valueReference="573" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 160 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ160" valueReference="573" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 160 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ161" valueReference="574" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 161 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ161" valueReference="574" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 161 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ162" valueReference="575" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 162 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ162" valueReference="575" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 162 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ163" valueReference="576" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 163 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ163" valueReference="576" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 163 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ164" valueReference="577" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 164 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ164" valueReference="577" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 164 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ165" valueReference="578" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 165 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ165" valueReference="578" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 165 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ166" valueReference="579" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 166 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ166" valueReference="579" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 166 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ167" valueReference="580" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 167 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ167" valueReference="580" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 167 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ168" valueReference="581" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 168 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ168" valueReference="581" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 168 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ169" valueReference="582" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 169 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ169" valueReference="582" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 169 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ170" valueReference="583" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 170 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ170" valueReference="583" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 170 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ171" valueReference="584" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 171 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ171" valueReference="584" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 171 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ172" valueReference="585" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 172 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ172" valueReference="585" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 172 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ173" valueReference="586" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 173 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ173" valueReference="586" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 173 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ174" valueReference="587" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 174 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ174" valueReference="587" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 174 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ175" valueReference="588" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 175 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ175" valueReference="588" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 175 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ176" valueReference="589" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 176 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ176" valueReference="589" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 176 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ177" valueReference="590" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 177 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ177" valueReference="590" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 177 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ178" valueReference="591" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 178 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ178" valueReference="591" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 178 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ179" valueReference="592" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 179 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ179" valueReference="592" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 179 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ180" valueReference="593" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 180 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ180" valueReference="593" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 180 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ181" valueReference="594" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 181 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ181" valueReference="594" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 181 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ182" valueReference="595" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 182 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ182" valueReference="595" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 182 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ183" valueReference="596" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 183 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ183" valueReference="596" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 183 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ184" valueReference="597" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 184 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ184" valueReference="597" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 184 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ185" valueReference="598" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 185 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ185" valueReference="598" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 185 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ186" valueReference="599" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 186 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ186" valueReference="599" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 186 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ187" valueReference="600" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 187 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ187" valueReference="600" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 187 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ188" valueReference="601" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 188 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ188" valueReference="601" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 188 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ189" valueReference="602" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 189 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ189" valueReference="602" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 189 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ190" valueReference="603" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 190 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ190" valueReference="603" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 190 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ191" valueReference="604" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 191 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ191" valueReference="604" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 191 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ192" valueReference="605" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 192 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ192" valueReference="605" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 192 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ193" valueReference="606" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 193 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ193" valueReference="606" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 193 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ194" valueReference="607" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 194 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ194" valueReference="607" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 194 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ195" valueReference="608" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 195 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ195" valueReference="608" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 195 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ196" valueReference="609" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 196 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ196" valueReference="609" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 196 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ197" valueReference="610" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 197 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ197" valueReference="610" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 197 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ198" valueReference="611" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 198 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ198" valueReference="611" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 198 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ199" valueReference="612" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 199 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ199" valueReference="612" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 199 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="previewZ200" valueReference="613" causality="output" variability="continuous" initial="calculated" description="Ground truth: noise-free position z at t + 200 previewStep (0 beyond previewLength)">
+    <ScalarVariable name="previewZ200" valueReference="613" causality="output" variability="continuous" initial="calculated" description="Preview: position z at t + 200 previewStep, the noise-free truth (previewMeasured false) or the measured position (true); 0 beyond previewLength">
       <Real unit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="heartRate" valueReference="614" causality="parameter" variability="fixed" initial="exact" description="Mean heart rate (120 bpm in section 2.2)">
@@ -1954,6 +1954,9 @@
     </ScalarVariable>
     <ScalarVariable name="ecgFaults" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="ECG faults for safety tests, comma-separated START:END:flat (lead off: 0 mV) or START:END:noise[:STD] (white noise only, STD mV, default 0.1), in data seconds; the motion is untouched">
       <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="previewMeasured" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="What the preview shows: false, the noise-free truth (breathing + heartbeat); true, the measured position (positionX..Z: noise and outliers included), the future of the data the loop is given, the thesis's exact reference (5.2)">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

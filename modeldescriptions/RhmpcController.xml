@@ -2758,6 +2758,12 @@
     <ScalarVariable name="disturbancePole" valueReference="669" causality="parameter" variability="fixed" initial="exact" description="Pole of the disturbance estimate's error dynamics (with disturbanceObserver; the other four are observerPole1..4)">
       <Real unit="1" start="0.995" min="-0.999" max="0.999"/>
     </ScalarVariable>
+    <ScalarVariable name="pdFrequency" valueReference="670" causality="parameter" variability="fixed" initial="exact" description="PD (A.4): above 0, place every axis's rigid body c0/s^2 at this closed-loop natural frequency with damping pdDamping (kp = w^2 / c0, kd = 2 zeta w / c0, c0 the axis's reduced-model gain), in place of kp_i and kd_i; 0: kp_i and kd_i as given">
+      <Real unit="Hz" start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="pdDamping" valueReference="671" causality="parameter" variability="fixed" initial="exact" description="PD with pdFrequency above 0: the damping ratio zeta of the placed rigid body">
+      <Real unit="1" start="0.35" min="0" max="100"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

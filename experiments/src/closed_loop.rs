@@ -96,13 +96,17 @@ pub const TUNED_RHMPC_ECG: [&str; 10] = [
     "est.correctionOrder=9",
 ];
 
-/// The dissertation's simulation figures for a case: RMS error at 10 s and
-/// 56 s (mm), RMS effort at 10 s (N·mm).
+/// The dissertation's simulation figures for a case (those its tables show
+/// legibly): RMS and maximum error at 10 s and 56 s (mm), RMS effort at 10 s
+/// and 56 s (N·mm).
 #[derive(Clone, Copy, Debug, Default)]
 struct Thesis {
     rms10: Option<f64>,
+    max10: Option<f64>,
     rms56: Option<f64>,
+    max56: Option<f64>,
     effort10: Option<f64>,
+    effort56: Option<f64>,
 }
 
 /// One case.
@@ -118,6 +122,10 @@ struct Case {
     arrhythmia: bool,
     /// When the case's injected fault begins (s), for the fault-to-safe-mode time.
     fault_at: Option<f64>,
+    /// A base step other than the system's (s).
+    step: Option<f64>,
+    /// Scored over the first 10 s only, also in a full run.
+    short: bool,
 }
 
 /// What a run measured over one scoring window.
@@ -127,8 +135,23 @@ pub struct Metrics {
     pub rms: f64,
     /// 3-D maximum error (mm).
     pub max: f64,
+    /// 3-D RMS error against the measured data (mm): the end effector minus
+    /// HeartMotion's measured position (noise and outliers included) as the
+    /// loop's data set delivers it, the thesis's scoring.
+    pub measured_rms: f64,
+    /// 3-D maximum error against the measured data (mm).
+    pub measured_max: f64,
+    /// 3-D RMS of the measured position minus the truth (mm): the data's
+    /// noise, outliers and (data set (b)) extrapolation error.
+    pub measured_noise: f64,
+    /// 3-D RMS error against the data as the estimator filtered it (mm):
+    /// zero phase for data set (a), online (with its group delay) otherwise.
+    pub filtered_rms: f64,
     /// RMS control effort (N·mm).
     pub effort: f64,
+    /// The axes' RMS efforts summed, Σ_i sqrt(mean u_i²) (N·mm): the other
+    /// reading of "RMS control effort" in 3-D.
+    pub effort_sum: f64,
     /// RMS error while flagged or in the safe mode (mm), if any such sample.
     pub flagged_rms: Option<f64>,
     /// Largest |torque| over its limit.
@@ -149,18 +172,29 @@ fn s(v: &[&str]) -> Vec<String> {
     v.iter().map(|x| x.to_string()).collect()
 }
 
-/// Thesis figures (10 s RMS, 56 s RMS, 10 s effort).
-fn thesis(rms10: f64, rms56: f64, effort10: Option<f64>) -> Thesis {
+/// Thesis figures: RMS (max) at 10 s, RMS (max) at 56 s, effort at 10 s and
+/// 56 s where legible.
+fn thesis(
+    (rms10, max10): (f64, Option<f64>),
+    (rms56, max56): (f64, f64),
+    (effort10, effort56): (Option<f64>, Option<f64>),
+) -> Thesis {
     Thesis {
         rms10: Some(rms10),
+        max10,
         rms56: Some(rms56),
+        max56: Some(max56),
         effort10,
+        effort56,
     }
 }
 
 /// The thesis's three data sets (5.1) as HeartMotion and the estimator make
 /// them: the table, its title, what each sets, and the simulation figures of
-/// exact / constant / ECG (efforts only where the thesis's tables are legible).
+/// exact / constant / ECG (only those the text of its tables shows legibly:
+/// Table 5.2's ECG maximum at 10 s and several efforts are garbled; Table
+/// 5.3's 56 s effort of the exact reference reads "315" beside a PHANToM
+/// "679", both with the decimal point lost).
 fn data_sets(zero_phase: &Path) -> [(&'static str, &'static str, Vec<String>, [Thesis; 3]); 3] {
     [
         (
@@ -171,9 +205,13 @@ fn data_sets(zero_phase: &Path) -> [(&'static str, &'static str, Vec<String>, [T
                 format!("est.zeroPhaseFile={}", zero_phase.display()),
             ],
             [
-                thesis(0.302, 0.295, None),
-                thesis(0.718, 0.726, None),
-                thesis(0.524, 0.533, None),
+                thesis(
+                    (0.302, Some(1.539)),
+                    (0.295, 1.732),
+                    (Some(14.4), Some(14.8)),
+                ),
+                thesis((0.718, Some(2.828)), (0.726, 3.826), (None, Some(17.6))),
+                thesis((0.524, None), (0.533, 3.066), (None, Some(16.2))),
             ],
         ),
         (
@@ -181,9 +219,13 @@ fn data_sets(zero_phase: &Path) -> [(&'static str, &'static str, Vec<String>, [T
             "Table 5.3: data set (b), raw 256.94 Hz samples extrapolated online to 2 kHz (HeartMotion `interpolation = 3`), filtered online",
             vec!["heart.interpolation=3".into()],
             [
-                thesis(0.282, 0.280, None),
-                thesis(0.644, 0.660, None),
-                thesis(0.502, 0.520, None),
+                thesis(
+                    (0.282, Some(1.448)),
+                    (0.280, 1.801),
+                    (Some(31.8), Some(31.5)),
+                ),
+                thesis((0.644, Some(2.966)), (0.660, 4.290), (None, Some(36.6))),
+                thesis((0.502, Some(2.930)), (0.520, 3.833), (None, None)),
             ],
         ),
         (
@@ -191,9 +233,17 @@ fn data_sets(zero_phase: &Path) -> [(&'static str, &'static str, Vec<String>, [T
             "Table 5.4: data set (c), cubic (Catmull-Rom) to 2055.5 Hz, read at the 2 kHz loop's own times, filtered online",
             Vec::new(),
             [
-                thesis(0.276, 0.275, Some(17.1)),
-                thesis(0.640, 0.656, Some(22.5)),
-                thesis(0.491, 0.503, Some(19.4)),
+                thesis(
+                    (0.276, Some(1.267)),
+                    (0.275, 1.610),
+                    (Some(17.1), Some(17.1)),
+                ),
+                thesis(
+                    (0.640, Some(2.811)),
+                    (0.656, 3.208),
+                    (Some(22.5), Some(21.6)),
+                ),
+                thesis((0.491, Some(2.748)), (0.503, 2.896), (Some(19.4), None)),
             ],
         ),
     ]
@@ -245,6 +295,55 @@ fn cases(o: &Options) -> Vec<Case> {
                 thesis: figures.get(k).copied().unwrap_or_default(),
                 arrhythmia: false,
                 fault_at: None,
+                step: None,
+                short: false,
+            });
+            if k == 0 {
+                // The thesis's exact reference can only have been the future
+                // of its measured data, noise and outliers included.
+                let mut sets = data.clone();
+                sets.extend(s(&EXACT_FROM_DATA));
+                v.push(Case {
+                    system: 0,
+                    table,
+                    name: format!("{MEASURED_EXACT}{}", data_set_suffix(table)),
+                    sets,
+                    thesis: figures[0],
+                    arrhythmia: false,
+                    fault_at: None,
+                    step: None,
+                    short: false,
+                });
+            }
+        }
+        // The same without the sonomicrometer's outliers, which the thesis
+        // removed in part (2.2): what sets the maxima.
+        let with: Vec<Case> = v
+            .iter()
+            .filter(|c| c.table == table && k_of(&c.name).is_some())
+            .cloned()
+            .collect();
+        for c in with {
+            let mut sets = c.sets.clone();
+            sets.push("heart.outlierRate=0".into());
+            // And, on data set (b) (the variability rows below are (c)'s;
+            // (a)'s zero-phase recording is of the default heart), the
+            // estimators with more heart-rate variability.
+            if table == "5.3" && k_of(&c.name).is_some_and(|k| k > 0) {
+                let mut sets = c.sets.clone();
+                sets.push(format!("heart.heartRateStd={}", HRV_STDS[1]));
+                v.push(Case {
+                    name: more_variability(&c.name),
+                    sets,
+                    thesis: Thesis::default(),
+                    ..c.clone()
+                });
+            }
+            v.push(Case {
+                name: without_outliers(&c.name),
+                sets,
+                thesis: Thesis::default(),
+                ..c
             });
         }
     }
@@ -259,6 +358,8 @@ fn cases(o: &Options) -> Vec<Case> {
             thesis: Thesis::default(),
             arrhythmia: false,
             fault_at: None,
+            step: None,
+            short: false,
         });
     }
     // Beyond Table 5.1: RHMPC-ECG with Q2, R, T and p tuned by Optuna on a
@@ -271,6 +372,8 @@ fn cases(o: &Options) -> Vec<Case> {
         thesis: Thesis::default(),
         arrhythmia: false,
         fault_at: None,
+        step: None,
+        short: false,
     });
     // How 2055.5 Hz data met a 2 kHz controller, the other reading: one
     // sample per 0.5 ms tick, so the recording plays 2.7 % slow.
@@ -287,6 +390,8 @@ fn cases(o: &Options) -> Vec<Case> {
             thesis: Thesis::default(),
             arrhythmia: false,
             fault_at: None,
+            step: None,
+            short: false,
         });
     }
     // The ECG-measured period helps as much as the period varies: the
@@ -304,37 +409,44 @@ fn cases(o: &Options) -> Vec<Case> {
                 thesis: Thesis::default(),
                 arrhythmia: false,
                 fault_at: None,
+                step: None,
+                short: false,
             });
         }
     }
-    v.extend([
-        Case {
-            system: 0,
-            table: "A.1",
-            name: "PD, exact reference".into(),
-            sets: s(&["est.mode=3", "ctrl.mode=1"]),
-            thesis: Thesis {
-                rms10: Some(0.443),
-                effort10: Some(104.8),
-                ..Thesis::default()
-            },
-            arrhythmia: false,
-            fault_at: None,
-        },
-        Case {
-            system: 0,
-            table: "A.1",
-            name: "pole placement, exact reference".into(),
-            sets: s(&["est.mode=3", "ctrl.mode=2"]),
-            thesis: Thesis {
-                rms10: Some(0.656),
-                effort10: Some(312.3),
-                ..Thesis::default()
-            },
-            arrhythmia: false,
-            fault_at: None,
-        },
-    ]);
+    // Table A.1's baselines (first 10 s only), each with the noise-free and
+    // the measured future as the reference.
+    for (law, mode, rms10, effort10) in [
+        ("PD", "ctrl.mode=1", 0.443, 104.8),
+        ("pole placement", "ctrl.mode=2", 0.656, 312.3),
+    ] {
+        let thesis = Thesis {
+            rms10: Some(rms10),
+            effort10: Some(effort10),
+            ..Thesis::default()
+        };
+        for (reference, sets) in [
+            ("exact reference", vec!["est.mode=3"]),
+            (
+                "exact reference from the measured data",
+                EXACT_FROM_DATA.to_vec(),
+            ),
+        ] {
+            let mut sets = s(&sets);
+            sets.push(mode.into());
+            v.push(Case {
+                system: 0,
+                table: "A.1",
+                name: format!("{law}, {reference}"),
+                sets,
+                thesis,
+                arrhythmia: false,
+                fault_at: None,
+                step: None,
+                short: false,
+            });
+        }
+    }
     for (law, mode, est) in [("PD", "1", "3"), ("RHMPC-ECG", "0", "1")] {
         for (label, payload) in [("bare", "0"), ("6.519 g payload", "0.006519")] {
             let mut sets = s(&rigid);
@@ -351,6 +463,8 @@ fn cases(o: &Options) -> Vec<Case> {
                 thesis: Thesis::default(),
                 arrhythmia: false,
                 fault_at: None,
+                step: None,
+                short: false,
             });
         }
     }
@@ -374,6 +488,8 @@ fn cases(o: &Options) -> Vec<Case> {
             thesis: Thesis::default(),
             arrhythmia: false,
             fault_at: None,
+            step: None,
+            short: false,
         });
     }
     for r in ["119", "208"] {
@@ -390,6 +506,8 @@ fn cases(o: &Options) -> Vec<Case> {
             thesis: Thesis::default(),
             arrhythmia: true,
             fault_at: None,
+            step: None,
+            short: false,
         });
     }
     // The safety path under the worst inputs we can make (issue 15): the ECG
@@ -443,7 +561,36 @@ fn cases(o: &Options) -> Vec<Case> {
             thesis: Thesis::default(),
             arrhythmia: true,
             fault_at: (system == 0).then_some(at),
+            step: None,
+            short: false,
         });
+    }
+    // What keeps PD and pole placement from the thesis's effort: each law at
+    // rising bandwidth, on the loop as shipped and with one candidate
+    // changed at a time (first 10 s only).
+    for (law, law_sets, frequencies) in BASELINE_BANDWIDTHS {
+        for &f in frequencies {
+            for (candidate, candidate_sets, step) in BANDWIDTH_CANDIDATES {
+                let mut sets = s(law_sets);
+                sets.push(if law == "PD" {
+                    format!("ctrl.pdFrequency={f}")
+                } else {
+                    format!("ctrl.ppFrequency={f}")
+                });
+                sets.extend(s(candidate_sets));
+                v.push(Case {
+                    system: 0,
+                    table: "bandwidth",
+                    name: bandwidth_case(law, f, candidate),
+                    sets,
+                    thesis: Thesis::default(),
+                    arrhythmia: false,
+                    fault_at: None,
+                    step,
+                    short: true,
+                });
+            }
+        }
     }
     // The thesis's simulations have no safety switch: outside the arrhythmia
     // runs the feedforward stays on whatever the confidence.
@@ -485,6 +632,122 @@ fn cases(o: &Options) -> Vec<Case> {
     }
     v
 }
+
+/// The baselines of Table A.1 at rising bandwidth: the law, what selects it
+/// (with the exact reference), and the closed-loop natural frequencies of
+/// its rigid-body pole pair (Hz; PD with the damping of its defaults, 0.35,
+/// pole placement with its 0.3). The first of each is the shipped default.
+const BASELINE_BANDWIDTHS: [(&str, &[&str], &[f64]); 2] = [
+    (
+        "PD",
+        &["ctrl.mode=1", "est.mode=3", "ctrl.pdDamping=0.35"],
+        &[22.0, 24.0, 26.0, 30.0, 40.0, 60.0],
+    ),
+    (
+        "pole placement",
+        &["ctrl.mode=2", "est.mode=3"],
+        &[24.0, 28.0, 32.0, 40.0, 60.0],
+    ),
+];
+
+/// The loop as shipped, and the candidates for what keeps the baselines from
+/// the thesis's gains, one changed at a time: the name, what it sets, and a
+/// base step other than 0.5 ms.
+const BANDWIDTH_CANDIDATES: [(&str, &[&str], Option<f64>); 7] = [
+    ("as shipped", &[], None),
+    (
+        "reference from the measured data",
+        &["heart.previewMeasured=true"],
+        None,
+    ),
+    (
+        "encoder quantisation",
+        &["plant.encoderQuantization=true"],
+        None,
+    ),
+    (
+        "observer 4× faster (poles 0.8-0.9 to 0.41-0.66)",
+        &[
+            "ctrl.observerPole1=0.41",
+            "ctrl.observerPole2=0.52",
+            "ctrl.observerPole3=0.66",
+            "ctrl.observerPole4=0.656",
+        ],
+        None,
+    ),
+    (
+        "rigid-body plant (no structural modes)",
+        &["plant.model=rigid_body", "ctrl.rigidBodyCompensation=true"],
+        None,
+    ),
+    (
+        "4 kHz loop (half the hold and the one-sample delay)",
+        &[
+            "est.sampleRate=4000",
+            "est.bufferLength=2600",
+            "ctrl.sampleRate=4000",
+            "heart.previewStep=0.00025",
+        ],
+        Some(0.00025),
+    ),
+    (
+        "8 kHz loop, reference from the measured data (near the thesis's continuous PD, A.2)",
+        &[
+            "est.sampleRate=8000",
+            "est.bufferLength=5200",
+            "ctrl.sampleRate=8000",
+            "heart.previewStep=0.000125",
+            "heart.previewMeasured=true",
+        ],
+        Some(0.000125),
+    ),
+];
+
+/// The data-set cases that also run without outliers: the exact references,
+/// constant and ECG (by their names' beginnings).
+fn k_of(name: &str) -> Option<usize> {
+    [
+        "RHMPC, exact reference",
+        "RHMPC, constant period (4.1)-(4.3)",
+        "RHMPC, ECG period (4.4)",
+    ]
+    .iter()
+    .position(|p| name.starts_with(p))
+}
+
+/// The name of a case's run on data without outliers.
+fn without_outliers(name: &str) -> String {
+    format!("{name}, data without outliers")
+}
+
+/// The name of a case's run with the larger heart-rate variability.
+fn more_variability(name: &str) -> String {
+    format!("{name}, heartRateStd {} bpm", HRV_STDS[1])
+}
+
+/// A run that only explains a figure of another case (not written with
+/// `--write-systems`).
+fn explanatory(c: &Case) -> bool {
+    c.table == "bandwidth"
+        || c.name.ends_with(&without_outliers(""))
+        || (c.table == "5.3" && c.name.ends_with(&more_variability("")))
+}
+
+/// The name of a bandwidth case.
+fn bandwidth_case(law: &str, f: f64, candidate: &str) -> String {
+    format!("{law} at {f} Hz, {candidate}")
+}
+
+/// A loop whose 10 s RMS error exceeds this (mm) no longer tracks: the
+/// heart moves 5.1 mm RMS (2.2).
+const DIVERGED: f64 = 5.0;
+
+/// The name of the exact-reference case whose reference is the measured data.
+const MEASURED_EXACT: &str = "RHMPC, exact reference from the measured data";
+
+/// The exact reference from the measured data: HeartMotion's preview of its
+/// measured position (noise and outliers included) instead of the truth.
+const EXACT_FROM_DATA: [&str; 2] = ["est.mode=3", "heart.previewMeasured=true"];
 
 /// Table 5.1's horizon T (samples).
 pub const THESIS_HORIZON: usize = 50;
@@ -529,11 +792,19 @@ fn recorded(system: usize) -> Vec<String> {
     }
     v.push("ecg.irregular".into());
     v.push("ctrl.safeMode".into());
+    v.extend(AXES.map(|a| format!("est.filtered{a}")));
+    v.extend(AXES.map(|a| format!("heart.position{a}")));
     if system == 1 {
         v.push("whisker.outOfRange".into());
     }
     v
 }
+
+/// Column 14 + i of [`recorded`]: the estimator's noise-filtered position,
+/// axis i.
+const FILTERED: usize = 14;
+/// Column 17 + i of [`recorded`]: HeartMotion's measured position, axis i.
+const MEASURED: usize = 17;
 
 /// The metrics of `results`, a run of `system`, over [t0, t1]; `fault_at`
 /// (s) is when an injected fault begins. Flagged: the rhythm irregular or
@@ -547,6 +818,9 @@ pub fn metrics(
     let (time, c) = plot::read_columns(results, &recorded(system)).map_err(err)?;
     let mut fault_latency = None;
     let (mut e2, mut u2, mut max, mut n) = (0.0, 0.0, 0.0_f64, 0usize);
+    let (mut d2, mut dmax, mut filt2) = (0.0, 0.0_f64, 0.0);
+    let mut u2_axes = [0.0; 3];
+    let mut noise2 = 0.0;
     let (mut f2, mut nf, mut ratio, mut nsafe) = (0.0, 0usize, 0.0_f64, 0usize);
     let (mut latency, mut flag_at): (Option<f64>, Option<f64>) = (None, None);
     let mut was_flagged = false;
@@ -554,15 +828,18 @@ pub fn metrics(
         if t < t0 || t > t1 + 1e-9 {
             continue;
         }
-        let mut e = 0.0;
-        let mut u = 0.0;
+        let (mut e, mut d, mut ef, mut u) = (0.0, 0.0, 0.0, 0.0);
         for i in 0..3 {
             let heart = c[4 * i][k] + c[4 * i + 1][k];
             e += (c[4 * i + 2][k] - heart).powi(2);
+            d += (c[4 * i + 2][k] - c[MEASURED + i][k]).powi(2);
+            ef += (c[4 * i + 2][k] - c[FILTERED + i][k]).powi(2);
+            noise2 += (c[MEASURED + i][k] - heart).powi(2);
             u += c[4 * i + 3][k].powi(2);
+            u2_axes[i] += c[4 * i + 3][k].powi(2);
             ratio = ratio.max(c[4 * i + 3][k].abs() / TORQUE_LIMIT[i]);
         }
-        let out_of_range = c.get(14).is_some_and(|f| f[k] != 0.0);
+        let out_of_range = c.get(MEASURED + 3).is_some_and(|f| f[k] != 0.0);
         let (flagged, safe) = (c[12][k] != 0.0 || out_of_range, c[13][k] != 0.0);
         if let Some(f) = fault_at
             && safe
@@ -586,8 +863,11 @@ pub fn metrics(
             nf += 1;
         }
         e2 += e;
+        d2 += d;
+        filt2 += ef;
         u2 += u;
         max = max.max(e.sqrt());
+        dmax = dmax.max(d.sqrt());
         n += 1;
     }
     if n == 0 {
@@ -599,7 +879,12 @@ pub fn metrics(
     Ok(Metrics {
         rms: (e2 / n as f64).sqrt(),
         max,
+        measured_rms: (d2 / n as f64).sqrt(),
+        measured_max: dmax,
+        filtered_rms: (filt2 / n as f64).sqrt(),
+        measured_noise: (noise2 / n as f64).sqrt(),
         effort: (u2 / n as f64).sqrt(),
+        effort_sum: u2_axes.iter().map(|u| (u / n as f64).sqrt()).sum(),
         flagged_rms: (nf > 0).then(|| (f2 / nf as f64).sqrt()),
         torque_ratio: ratio,
         safe_latency: latency,
@@ -620,10 +905,12 @@ struct Scored {
 /// Runs the case's own system (its parameters bound in the SSD) or, for a
 /// `system` given with its sets, that.
 fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result<Scored, String> {
-    let stop = o.warmup + if o.quick { 10.0 } else { 56.0 };
+    let quick = o.quick || case.short;
+    let stop = o.warmup + if quick { 10.0 } else { 56.0 };
     let sets: Vec<&String> = case.sets.iter().chain(&o.sets).collect();
     let summary = crate::run_into(system, out, &sets, |r| {
         r.stop_time = Some(stop);
+        r.step = case.step;
         r.record = Some(recorded(case.system));
         // Parquet: no float formatting on a loop that runs at 70 times real
         // time (`armc plot` and pandas read it; the figures' CSVs are beside).
@@ -636,7 +923,7 @@ fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result
         (o.warmup, o.warmup + 10.0),
         case.fault_at,
     )?;
-    let all = if o.quick {
+    let all = if quick {
         None
     } else {
         Some(metrics(
@@ -780,6 +1067,8 @@ fn sweep(o: &Options, base: &SystemSpec) -> Result<(), String> {
                 thesis: Thesis::default(),
                 arrhythmia: false,
                 fault_at: None,
+                step: None,
+                short: false,
             };
             let out = o.out.join(format!("sweep-p{p}-T{t}"));
             let r = run_case(system, &case, &quick, &out);
@@ -835,10 +1124,14 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         .unwrap_or_else(|| o.out.join("systems"));
     let mut case_systems = Vec::new();
     // The arrhythmia and data set (a) cases name a data file of this
-    // machine: run, not written for elsewhere.
+    // machine: run, not written for elsewhere; nor are the runs that only
+    // explain a figure (without outliers, the bandwidth candidates).
     let written: Vec<&Case> = cases
         .iter()
-        .filter(|c| o.write_systems.is_none() || !(c.table == "arrhythmia" || c.table == "5.2"))
+        .filter(|c| {
+            o.write_systems.is_none()
+                || !(c.table == "arrhythmia" || c.table == "5.2" || explanatory(c))
+        })
         .collect();
     for c in written {
         let base = &systems[c.system];
@@ -959,7 +1252,11 @@ fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> Str
         "# Closed-loop experiments (systems/armc_loop.ssd, 2 kHz, T = 50, p = 6, Table 5.1 weights)\n\n\
          Synthetic HeartMotion (seed 1) unless said; scored after a {} s warm-up (the loop starts in the \
          safe mode; outside the arrhythmia runs its switch is off, as in the thesis's simulations); \"10 s\" is the first 10 s after it, \"56 s\" all 56 s. 3-D RMS and maximum of end \
-         effector minus heart (noise-free breathing + heartbeat), RMS control effort sqrt(mean Σ u²). \
+         effector minus heart (noise-free breathing + heartbeat), RMS control effort sqrt(mean Σ u²); \
+         \"vs measured\": the thesis's scoring, end effector minus the measured position the loop \
+         was given (HeartMotion's, noise and outliers included, as the data set delivers it); \
+         \"vs filtered\": minus that position noise-filtered as the data set is (zero phase in (a), \
+         online in (b) and (c), where the filter's group delay alone leaves about 1 mm). \
          Thesis: its simulation figures. The adaptive template's parameters were set on seed 1: its rows here are in-sample.\n",
         o.warmup
     );
@@ -983,15 +1280,20 @@ fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> Str
         let _ = writeln!(t, "## {title}\n");
         let _ = writeln!(
             t,
-            "| case | RMS 10 s | thesis | max 10 s | effort 10 s | thesis | RMS 56 s | thesis | max 56 s |"
+            "| case | RMS 10 s | thesis | max 10 s | effort 10 s | thesis | RMS 56 s | thesis | max 56 s \
+             | RMS 10 s vs measured | max 10 s vs measured | RMS 10 s vs filtered | RMS 56 s vs measured \
+             | max 56 s vs measured |"
         );
-        let _ = writeln!(t, "|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(
+            t,
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        );
         for (c, r) in cases.iter().zip(scores).filter(|(c, _)| c.table == table) {
             match r {
                 Ok(s) => {
                     let _ = writeln!(
                         t,
-                        "| {} | {:.3} | {} | {:.3} | {:.1} | {} | {} | {} | {} |",
+                        "| {} | {:.3} | {} | {:.3} | {:.1} | {} | {} | {} | {} | {:.3} | {:.3} | {:.3} | {} | {} |",
                         c.name,
                         s.ten.rms,
                         opt(c.thesis.rms10, 3),
@@ -1001,10 +1303,15 @@ fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> Str
                         opt(s.all.map(|m| m.rms), 3),
                         opt(c.thesis.rms56, 3),
                         opt(s.all.map(|m| m.max), 3),
+                        s.ten.measured_rms,
+                        s.ten.measured_max,
+                        s.ten.filtered_rms,
+                        opt(s.all.map(|m| m.measured_rms), 3),
+                        opt(s.all.map(|m| m.measured_max), 3),
                     );
                 }
                 Err(e) => {
-                    let _ = writeln!(t, "| {} | failed: {e} |||||||| ", c.name);
+                    let _ = writeln!(t, "| {} | failed: {e} ||||||||||||| ", c.name);
                 }
             }
         }
@@ -1013,6 +1320,8 @@ fn tables(cases: &[Case], scores: &[Result<Scored, String>], o: &Options) -> Str
         }
         let _ = writeln!(t);
     }
+    bandwidth_table(&mut t, cases, scores);
+    against_thesis(&mut t, cases, scores);
     if cases.iter().any(|c| c.table == "A.2") {
         payload_table(&mut t, cases, scores, o);
     }
@@ -1134,5 +1443,342 @@ fn arrhythmia_table(
         } else if let Err(e) = r {
             let _ = writeln!(t, "| {} | failed: {e} |||||||| ", c.name);
         }
+    }
+}
+
+/// One of the thesis's simulation figures beside ours.
+struct Figure {
+    /// What it is: "RMS 10 s", "max 56 s", "effort 10 s", ...
+    label: &'static str,
+    thesis: f64,
+    /// Ours scored against the noise-free heart (for efforts, the effort).
+    truth: f64,
+    /// Ours scored against the measured data (the thesis's way).
+    data: f64,
+}
+
+/// The thesis's figures of case `c` beside our run's (56 s ones only where
+/// the run lasted 56 s).
+fn figures_of(c: &Case, s: &Scored) -> Vec<Figure> {
+    let th = &c.thesis;
+    let mut v = Vec::new();
+    let mut push =
+        |label, thesis: Option<f64>, m: Option<&Metrics>, f: fn(&Metrics) -> (f64, f64)| {
+            if let (Some(thesis), Some(m)) = (thesis, m) {
+                let (truth, data) = f(m);
+                v.push(Figure {
+                    label,
+                    thesis,
+                    truth,
+                    data,
+                });
+            }
+        };
+    let (ten, all) = (Some(&s.ten), s.all.as_ref());
+    push("RMS 10 s", th.rms10, ten, |m| (m.rms, m.measured_rms));
+    push("max 10 s", th.max10, ten, |m| (m.max, m.measured_max));
+    push("RMS 56 s", th.rms56, all, |m| (m.rms, m.measured_rms));
+    push("max 56 s", th.max56, all, |m| (m.max, m.measured_max));
+    push("effort 10 s", th.effort10, ten, |m| (m.effort, m.effort));
+    push("effort 56 s", th.effort56, all, |m| (m.effort, m.effort));
+    v
+}
+
+/// Ratios within this factor of the thesis's count as reproduced.
+const WITHIN: f64 = 1.5;
+
+/// The section "against the thesis": every simulation figure of Tables 5.2,
+/// 5.3, 5.4 and A.1 that the runs cover, ours scored both ways, the ratio of
+/// the thesis's scoring to the thesis's figure, and, outside 1/1.5..1.5, what
+/// the runs of this table show about it.
+fn against_thesis(t: &mut String, cases: &[Case], scores: &[Result<Scored, String>]) {
+    let all: Vec<(&Case, &Scored)> = cases
+        .iter()
+        .zip(scores)
+        .filter_map(|(c, r)| Some((c, r.as_ref().ok()?)))
+        .collect();
+    let rows: Vec<(&Case, &Scored)> = all
+        .iter()
+        .filter(|(c, _)| c.thesis.rms10.is_some())
+        .copied()
+        .collect();
+    if rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        t,
+        "## Against the thesis: its simulation figures beside ours\n\n\
+         Every legible simulation figure of Tables 5.2, 5.3, 5.4 and A.1 (Table A.2 has PHANToM \
+         experiments only: see the payload table), ours scored against the noise-free heart (truth) \
+         and as the thesis scored (against the data the loop was given), and the ratio of the \
+         latter to the thesis's figure. Outside 1/{WITHIN}..{WITHIN} the last column says what the \
+         runs above measure about it.\n"
+    );
+    let _ = writeln!(
+        t,
+        "| table | case | figure | thesis | ours, truth | ours, vs data | ratio | explanation |"
+    );
+    let _ = writeln!(t, "|---|---|---|---|---|---|---|---|");
+    for (c, s) in &rows {
+        for f in figures_of(c, s) {
+            let ratio = f.data / f.thesis;
+            let why = if (1.0 / WITHIN..=WITHIN).contains(&ratio) {
+                format!("within {WITHIN}×")
+            } else {
+                explain(c, s, &f, &all)
+            };
+            let _ = writeln!(
+                t,
+                "| {} | {} | {} | {} | {} | {} | {:.2} | {} |",
+                c.table,
+                c.name,
+                f.label,
+                f.thesis,
+                if f.label.starts_with("effort") {
+                    format!("{:.1}", f.truth)
+                } else {
+                    format!("{:.3}", f.truth)
+                },
+                if f.label.starts_with("effort") {
+                    format!("{:.1}", f.data)
+                } else {
+                    format!("{:.3}", f.data)
+                },
+                ratio,
+                why
+            );
+        }
+    }
+    let _ = writeln!(t);
+}
+
+/// The window of a figure ("… 10 s" or "… 56 s") in a run.
+fn window<'a>(s: &'a Scored, label: &str) -> Option<&'a Metrics> {
+    if label.ends_with("10 s") {
+        Some(&s.ten)
+    } else {
+        s.all.as_ref()
+    }
+}
+
+/// A loop whose 10 s RMS error against the truth stays below this (mm)
+/// tracks (the thesis's worst RMS error, PHANToM experiments included, is
+/// 0.909 mm).
+const TRACKS: f64 = 1.0;
+
+/// The highest bandwidth at which `law` still tracks with `candidate`.
+fn edge(law: &str, candidate: &str, runs: &[(&Case, &Scored)]) -> Option<f64> {
+    let (_, _, frequencies) = BASELINE_BANDWIDTHS.iter().find(|(l, _, _)| *l == law)?;
+    frequencies
+        .iter()
+        .copied()
+        .filter(|&f| {
+            runs.iter()
+                .any(|(c, s)| c.name == bandwidth_case(law, f, candidate) && s.ten.rms < TRACKS)
+        })
+        .reduce(f64::max)
+}
+
+fn hz(f: Option<f64>) -> String {
+    f.map_or("none of the runs".into(), |f| format!("{f} Hz"))
+}
+
+/// What the runs measure about a figure of ours that is outside 1.5× of the
+/// thesis's: "measured" where a run shows the cause and comes within 1.5×,
+/// otherwise "unexplained" with what was measured.
+fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> String {
+    let find = |name: &str| runs.iter().find(|(c, _)| c.name == name).map(|(_, s)| *s);
+    let within = |v: f64| (1.0 / WITHIN..=WITHIN).contains(&(v / f.thesis));
+    let verdict = |v: &[f64]| {
+        if v.iter().any(|&v| within(v)) {
+            "explained"
+        } else {
+            "unexplained"
+        }
+    };
+    if f.label.starts_with("max") {
+        let mut found = Vec::new();
+        let mut parts = Vec::new();
+        if let Some(m) = find(&without_outliers(&c.name)).and_then(|s| window(s, f.label)) {
+            found.push(m.measured_max);
+            parts.push(format!(
+                "an outlier of the measured data sets it: on the same data without outliers \
+                 (the thesis removed some, 2.2) {:.3} ({:.2}×)",
+                m.measured_max,
+                m.measured_max / f.thesis
+            ));
+        }
+        let from_data = c.name.replacen("RHMPC, exact reference", MEASURED_EXACT, 1);
+        if c.name.starts_with(MEASURED_EXACT) {
+            if let Some(m) = window(s, f.label) {
+                found.push(m.max);
+                parts.push(format!(
+                    "it follows an outlier of its reference: against the truth {:.3} ({:.2}×)",
+                    m.max,
+                    m.max / f.thesis
+                ));
+            }
+        } else if c.name.starts_with("RHMPC, exact reference")
+            && let Some(m) = find(&from_data).and_then(|s| window(s, f.label))
+        {
+            found.push(m.max);
+            parts.push(format!(
+                "with the reference from the measured data, an outlier in the reference \
+                     leaves {:.3} against the truth ({:.2}×)",
+                m.max,
+                m.max / f.thesis
+            ));
+        }
+        if parts.is_empty() {
+            return "unexplained".into();
+        }
+        return format!("{}: {}", verdict(&found), parts.join("; "));
+    }
+    if f.label.starts_with("RMS") {
+        let mut found = Vec::new();
+        let mut parts = Vec::new();
+        let hrv = find(&more_variability(&c.name)).or_else(|| {
+            find(&more_variability(
+                c.name.trim_end_matches(data_set_suffix("5.4")),
+            ))
+        });
+        if let Some(m) = hrv.and_then(|s| window(s, f.label)) {
+            found.push(m.measured_rms);
+            parts.push(format!(
+                "our synthetic heart is more regular than the animal's: with heartRateStd {} bpm \
+                 (RR standard deviation 12.5 ms) {:.3} ({:.2}×)",
+                HRV_STDS[1],
+                m.measured_rms,
+                m.measured_rms / f.thesis
+            ));
+        }
+        if c.table == "5.3"
+            && let Some(m) = window(s, f.label)
+        {
+            parts.push(format!(
+                "data set (b)'s measured position is the online extrapolation of the samples, \
+                     {:.3} mm RMS from the heart (against the truth ours is {:.3}); the thesis's \
+                     figure, as low as Table 5.4's, suggests it scored at the samples",
+                m.measured_noise, m.rms
+            ));
+        }
+        if !parts.is_empty() {
+            return format!("{}: {}", verdict(&found), parts.join("; "));
+        }
+    }
+    if f.label.starts_with("effort") && c.table == "A.1" {
+        let law = if c.name.starts_with("PD") {
+            "PD"
+        } else {
+            "pole placement"
+        };
+        let tracking: Vec<(&Case, &Scored)> = runs
+            .iter()
+            .filter(|(c, s)| c.table == "bandwidth" && s.ten.rms < TRACKS)
+            .copied()
+            .collect();
+        let clean: Vec<f64> = tracking
+            .iter()
+            .filter(|(c, _)| !c.sets.iter().any(|s| s == "heart.previewMeasured=true"))
+            .map(|(_, s)| s.ten.effort)
+            .collect();
+        let most = tracking
+            .iter()
+            .filter(|(c, _)| c.name.starts_with(law))
+            .max_by(|a, b| a.1.ten.effort.total_cmp(&b.1.ten.effort));
+        let (Some(lo), Some(hi), Some((mc, ms))) = (
+            clean.iter().copied().reduce(f64::min),
+            clean.iter().copied().reduce(f64::max),
+            most,
+        ) else {
+            return "unexplained (run the bandwidth cases: --only ' Hz, ')".into();
+        };
+        let [shipped, rigid, k4, k8] =
+            [0, 4, 5, 6].map(|i| edge(law, BANDWIDTH_CANDIDATES[i].0, runs));
+        return format!(
+            "{}: a loop that tracks the noise-free reference well spends {lo:.1} N·mm or a little \
+             more whatever its law (what following the heart through B.1-B.3 costs; {hi:.1} at \
+             most, near a stability edge); more is buzzing on the data's noise at the edge: at \
+             most {:.1} N·mm ({}), with {:.3} mm of error ({:.2}× the thesis's). {law} tracks up \
+             to {} as shipped, {} on the rigid-body plant, {} at 4 kHz, {} at 8 kHz: {}",
+            verdict(&[ms.ten.effort]),
+            ms.ten.effort,
+            mc.name,
+            ms.ten.rms,
+            ms.ten.rms / c.thesis.rms10.unwrap_or(f64::NAN),
+            hz(shipped),
+            hz(rigid),
+            hz(k4),
+            hz(k8),
+            if law == "PD" {
+                "the digital loop's hold and one-sample delay bound it (the thesis ran PD in \
+                 continuous time, A.2)"
+            } else {
+                "the structural modes of B.1-B.3 bound it, and our design does not hold at the \
+                 faster rates"
+            }
+        );
+    }
+    if f.label.starts_with("effort")
+        && let Some(sum) = window(s, f.label).map(|m| m.effort_sum)
+    {
+        return format!(
+            "{}, if the thesis added the axes' RMS efforts (its tables do not say how the \
+                 three combine): summed, ours is {sum:.1} ({:.2}×); axis 1 carries most of it",
+            verdict(&[sum]),
+            sum / f.thesis
+        );
+    }
+    "unexplained".into()
+}
+
+/// The bandwidth section: per baseline law, its 10 s RMS error and effort at
+/// each bandwidth, as shipped and with each candidate changed.
+fn bandwidth_table(t: &mut String, cases: &[Case], scores: &[Result<Scored, String>]) {
+    if !cases.iter().any(|c| c.table == "bandwidth") {
+        return;
+    }
+    let find = |name: &str| {
+        cases
+            .iter()
+            .position(|c| c.name == name)
+            .map(|i| &scores[i])
+    };
+    let _ = writeln!(
+        t,
+        "## What keeps PD and pole placement from the thesis's effort (Table A.1: PD 0.443 mm with \
+         104.8 N·mm, pole placement 0.656 mm with 312.3 N·mm)\n\n\
+         Each law with the exact reference at rising closed-loop bandwidth (the natural frequency of \
+         its rigid-body pole pair; the first row is the shipped default), on the loop as shipped \
+         and with one candidate changed at a time. Each cell: 10 s RMS error against the truth / \
+         against the measured data (mm) / RMS effort (N·mm); \"diverged\" where the error \
+         exceeds {DIVERGED} mm; a loop tracks while the first stays below {TRACKS} mm.\n"
+    );
+    for (law, _, frequencies) in BASELINE_BANDWIDTHS {
+        let _ = write!(t, "| {law} |");
+        for (candidate, _, _) in BANDWIDTH_CANDIDATES {
+            let _ = write!(t, " {candidate} |");
+        }
+        let _ = writeln!(t);
+        let _ = writeln!(t, "|---|{}", "---|".repeat(BANDWIDTH_CANDIDATES.len()));
+        for &f in frequencies {
+            let _ = write!(t, "| {f} Hz |");
+            for (candidate, _, _) in BANDWIDTH_CANDIDATES {
+                let cell = match find(&bandwidth_case(law, f, candidate)) {
+                    None => "–".to_string(),
+                    Some(Err(e)) => format!("failed: {e}"),
+                    Some(Ok(s)) if s.ten.rms.is_nan() || s.ten.rms > DIVERGED => {
+                        "diverged".to_string()
+                    }
+                    Some(Ok(s)) => format!(
+                        "{:.3} / {:.3} / {:.1}",
+                        s.ten.rms, s.ten.measured_rms, s.ten.effort
+                    ),
+                };
+                let _ = write!(t, " {cell} |");
+            }
+            let _ = writeln!(t);
+        }
+        let _ = writeln!(t);
     }
 }

@@ -192,3 +192,64 @@ def test_the_payload_raises_rhmpc_ecgs_error_less_than_pds():
     assert set(rows) == {"PD", "RHMPC-ECG"}, rows
     assert rows["RHMPC-ECG"] < rows["PD"], rows
     assert rows["PD"] > 0.05, rows
+
+
+def test_scored_as_the_thesis_scored_the_exact_reference_leaves_the_measurement_noise():
+    """Issue 35. Against the noise-free truth our exact reference leaves 0.044
+    mm; against the measured position the loop is given (the thesis's
+    scoring: its data were sonomicrometer measurements) it leaves what the
+    measurement noise is: HeartMotion's noiseStd 0.17 mm per axis is
+    sqrt(3) x 0.17 = 0.29 mm in 3-D, and Table 5.4's simulation figure is
+    0.276 mm. The exact reference from the measured data (its future, noise
+    and outliers included) follows an outlier of the reference: its maximum
+    against the truth is over 1 mm (Table 5.4: 1.267 mm), and on the same
+    data without outliers it stays under 0.5 mm."""
+    out = ROOT / "out" / "test-experiments-fidelity"
+    names = ["RHMPC, exact reference", "RHMPC, exact reference from the measured data",
+             "RHMPC, exact reference from the measured data, data without outliers"]
+    only = [a for n in names for a in ("--only", n)]
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick", *only,
+                          "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    tables = (out / "tables.md").read_text()
+    rows = rows_of(tables, lambda c: c in names)
+    header = next(line for line in tables.splitlines() if line.startswith("| case | RMS 10 s"))
+    cols = [c.strip() for c in header.strip().strip("|").split("|")]
+    col = {name: i for i, name in enumerate(cols)}
+    exact = rows["RHMPC, exact reference"]
+    truth, measured = float(exact[col["RMS 10 s"]]), float(exact[col["RMS 10 s vs measured"]])
+    assert truth < 0.1, truth
+    assert 0.2 < measured < 0.35 and 1 / 1.5 < measured / 0.276 < 1.5, measured
+    from_data = rows["RHMPC, exact reference from the measured data"]
+    assert float(from_data[col["max 10 s"]]) > 1.0, from_data
+    clean = rows["RHMPC, exact reference from the measured data, data without outliers"]
+    assert float(clean[col["max 10 s"]]) < 0.5, clean
+    # The comparison with the thesis lists this figure with its ratio.
+    line = next(line for line in tables.splitlines()
+                if line.startswith("| 5.4 | RHMPC, exact reference | RMS 10 s |"))
+    assert abs(float(line.split("|")[7]) - measured / 0.276) < 0.01, line
+
+
+def test_pds_bandwidth_is_bound_by_the_digital_loops_delay():
+    """Issue 35: what keeps PD from the thesis's gains. At 2 kHz PD placed
+    at 26 Hz (ours ships 22 Hz) no longer tracks, on the linear plant and on
+    the rigid-body one alike, so the structural modes of B.1-B.3 are not what
+    bounds it; at 4 kHz, which halves the zero-order hold and the one-sample
+    delay of the co-simulated loop, it tracks (measured 0.47 mm). The thesis
+    ran its PD in continuous time (Appendix A.2)."""
+    out = ROOT / "out" / "test-experiments-bandwidth"
+    names = ["PD at 26 Hz, as shipped", "PD at 26 Hz, rigid-body plant (no structural modes)",
+             "PD at 26 Hz, 4 kHz loop (half the hold and the one-sample delay)"]
+    only = [a for n in names for a in ("--only", n)]
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick", *only,
+                          "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    tables = (out / "tables.md").read_text()
+    row = rows_of(tables, lambda c: c == "26 Hz")["26 Hz"]
+    header = next(line for line in tables.splitlines() if line.startswith("| PD |"))
+    cols = [c.strip() for c in header.strip().strip("|").split("|")]
+    cell = {name: row[i] for i, name in enumerate(cols)}
+    assert cell["as shipped"] == "diverged", cell
+    assert cell["rigid-body plant (no structural modes)"] == "diverged", cell
+    rms = float(cell["4 kHz loop (half the hold and the one-sample delay)"].split("/")[0])
+    assert rms < 0.6, cell

@@ -132,3 +132,33 @@ def test_playback_rate_and_causal_extrapolation_under_fmpy():
     x = real["positionX"]
     j = np.arange(2, len(x) - 1)
     np.testing.assert_allclose(ext["positionX"][4 * j + 1], x[j] + 0.25 * (x[j] - x[j - 1]), atol=1e-9)
+
+
+def test_the_measured_preview_is_the_future_of_the_measured_position():
+    """fmpy on the FMU alone, 2 kHz: with previewMeasured the preview j steps
+    ahead is the measured position (noise and the outliers included) j steps
+    later, as the thesis's exact reference was the future of its measured
+    data; without it, the noise-free breathing + heartbeat j steps later.
+    The two differ by the measurement noise (noiseStd 0.17 mm per sample)."""
+    from fmpy import simulate_fmu
+
+    from conftest import fmu_path
+
+    fmu = str(fmu_path("HeartMotion"))
+    h = 0.0005
+    common = {"previewLength": 40, "previewStep": h, "outlierRate": 2.0}
+    cols = ["positionY", "breathingY", "heartbeatY", "previewY1", "previewY40"]
+    measured = simulate_fmu(fmu, stop_time=3.0, step_size=h, output_interval=h, output=cols,
+                            start_values={**common, "previewMeasured": True})
+    truth = simulate_fmu(fmu, stop_time=3.0, step_size=h, output_interval=h, output=cols,
+                         start_values=common)
+    y = measured["positionY"]
+    for j in (1, 40):
+        np.testing.assert_allclose(measured[f"previewY{j}"][:-j], y[j:], rtol=0, atol=1e-12)
+        clean = truth["breathingY"] + truth["heartbeatY"]
+        np.testing.assert_allclose(truth[f"previewY{j}"][:-j], clean[j:], rtol=0, atol=1e-12)
+    noise = measured["previewY1"] - truth["previewY1"]
+    # Noise of 0.17 mm per raw sample, cubic-interpolated (which smooths it),
+    # and about six 5 mm outliers in 3 s at outlierRate 2.
+    assert 0.08 < np.median(np.abs(noise)) / 0.6745 < 0.25, np.median(np.abs(noise))
+    assert np.abs(noise).max() > 3.0, np.abs(noise).max()

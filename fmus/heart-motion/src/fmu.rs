@@ -37,6 +37,9 @@ pub struct HeartMotion {
     /// values (a step clears only what a longer preview left).
     preview_written: Cell<usize>,
     preview_step: f64,
+    /// The preview shows the measured position instead of the noise-free
+    /// truth (`previewMeasured`).
+    preview_measured: bool,
     /// Data seconds per simulated second.
     rate: f64,
     /// The simulated time at which the data start (the experiment's start
@@ -132,6 +135,7 @@ impl Model for HeartMotion {
             preview_length: 0,
             preview_written: Cell::new(0),
             preview_step: 0.0005,
+            preview_measured: false,
             rate: 1.0,
             origin: 0.0,
             ecg_faults: Vec::new(),
@@ -147,6 +151,7 @@ impl Model for HeartMotion {
             Interpolation::from_code(v[vr::INTERPOLATION]).ok_or(Interpolation::CODES)?;
         self.preview_length = v[vr::PREVIEWLENGTH].clamp(0, MAX_PREVIEW as i32) as usize;
         self.preview_step = v[vr::PREVIEWSTEP];
+        self.preview_measured = v[vr::PREVIEWMEASURED];
         self.rate = playback_rate(v)?;
         self.ecg_faults = ecg_faults::parse(v.string(vr::ECGFAULTS))?;
         self.seed = v[vr::SEED] as u32 as u64;
@@ -181,7 +186,13 @@ impl Model for HeartMotion {
             let tj = t + (j + 1) as f64 * self.preview_step;
             let f = g.at(data(tj), self.interpolation);
             for i in 0..3 {
-                v[RealRef(PREVIEW[i].0 + j as u32)] = f.breathing[i] + f.heartbeat[i];
+                // The thesis's exact reference is the future of its measured
+                // data (5.2); ours by default the noise-free truth.
+                v[RealRef(PREVIEW[i].0 + j as u32)] = if self.preview_measured {
+                    f.position[i]
+                } else {
+                    f.breathing[i] + f.heartbeat[i]
+                };
             }
         }
         let length = self.preview_length.min(MAX_PREVIEW);
@@ -233,6 +244,7 @@ impl Model for HeartMotion {
         // The values came with the state: clear beyond the preview once.
         self.preview_written.set(MAX_PREVIEW);
         self.preview_step = v[vr::PREVIEWSTEP];
+        self.preview_measured = v[vr::PREVIEWMEASURED];
         self.rate = playback_rate(v).map_err(StateError)?;
         self.ecg_faults = ecg_faults::parse(v.string(vr::ECGFAULTS)).map_err(StateError)?;
         self.seed = v[vr::SEED] as u32 as u64;

@@ -57,6 +57,13 @@ impl Pd {
     }
 }
 
+/// PD gains that place the rigid body c0/s² at natural frequency `f` (Hz)
+/// with damping `zeta`: s² + k_d c0 s + k_p c0 = s² + 2ζω s + ω²   (A.4)
+pub fn pd_gains(c0: f64, f: f64, zeta: f64) -> (f64, f64) {
+    let w = 2.0 * std::f64::consts::PI * f;
+    (w * w / c0, 2.0 * zeta * w / c0)
+}
+
 /// Pole-placement control with steady-state feedforward (A.8)-(A.19).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PolePlacement {
@@ -154,12 +161,43 @@ mod tests {
                 "pole placement, axis {}: {y}",
                 i + 1
             );
-            // k_p, k_d for ω = 2π·5 rad/s, ζ = 0.8 on the rigid body c₀/s².
-            let w = 2.0 * std::f64::consts::PI * 5.0;
-            let c0 = r.split.c0;
-            let pd = Pd::new(&r.model(), w * w / c0, 1.6 * w / c0).unwrap();
+            // k_p, k_d for 5 Hz, ζ = 0.8 on the rigid body c₀/s².
+            let (kp, kd) = pd_gains(r.split.c0, 5.0, 0.8);
+            let pd = Pd::new(&r.model(), kp, kd).unwrap();
             let y = settle(&m, |y, x| pd.control(1.0, y, x));
             assert!((y - 1.0).abs() < 1e-6, "PD, axis {}: {y}", i + 1);
+        }
+    }
+
+    #[test]
+    fn placed_gains_are_the_fmus_default_gains() {
+        // The kp_i, kd_i defaults of modeldescriptions/RhmpcController.xml
+        // are this placement at 22 Hz, ζ 0.35 (their descriptions say so),
+        // rounded to 5 significant digits.
+        let md = &crate::fmu::MODEL_DESCRIPTION;
+        let start = |name: &str| {
+            md.reals
+                .iter()
+                .find(|v| v.name == name)
+                .and_then(|v| v.start)
+                .unwrap()
+        };
+        for (i, g) in AXES.iter().enumerate() {
+            let (kp, kd) = pd_gains(ReducedAxis::new(g).unwrap().split.c0, 22.0, 0.35);
+            let (kp0, kd0) = (
+                start(&format!("kp_{}", i + 1)),
+                start(&format!("kd_{}", i + 1)),
+            );
+            assert!(
+                (kp / kp0 - 1.0).abs() < 1e-4,
+                "axis {}: kp {kp} vs {kp0}",
+                i + 1
+            );
+            assert!(
+                (kd / kd0 - 1.0).abs() < 1e-4,
+                "axis {}: kd {kd} vs {kd0}",
+                i + 1
+            );
         }
     }
 

@@ -88,6 +88,9 @@ pub struct Settings {
     pub disturbance_pole: Option<f64>,
     /// The pole-placement design.
     pub pp: PlacementSpec,
+    /// PD placed by its rigid body's natural frequency (Hz) and damping in
+    /// place of each axis's `pd` gains, if any.
+    pub pd_placement: Option<(f64, f64)>,
     /// Per axis.
     pub axes: [AxisSettings; 3],
     /// Confidence below which the feedforward fades out.
@@ -204,7 +207,13 @@ impl Controller {
                     let c = Rhmpc::new(&model, s.horizon, a.weights, s.terminal).map_err(name)?;
                     LawState::Rhmpc(Box::new(c))
                 }
-                Law::Pd => LawState::Pd(Pd::new(&continuous, a.pd.0, a.pd.1).map_err(name)?),
+                Law::Pd => {
+                    let (kp, kd) = match s.pd_placement {
+                        Some((f, zeta)) => crate::baselines::pd_gains(reduced.split.c0, f, zeta),
+                        None => a.pd,
+                    };
+                    LawState::Pd(Pd::new(&continuous, kp, kd).map_err(name)?)
+                }
                 Law::PolePlacement => {
                     let poles = s.pp.poles(reduced.mode_omega(), 1.0 / s.fs).map_err(name)?;
                     LawState::PolePlacement(PolePlacement::new(&model, &poles).map_err(name)?)

@@ -108,6 +108,7 @@ fn settings(v: &Values) -> Result<Settings, String> {
             v[vr::OBSERVERPOLE3],
             v[vr::OBSERVERPOLE4],
         ],
+        pd_placement: (v[vr::PDFREQUENCY] > 0.0).then(|| (v[vr::PDFREQUENCY], v[vr::PDDAMPING])),
         pp: PlacementSpec {
             frequency: v[vr::PPFREQUENCY],
             damping: v[vr::PPDAMPING],

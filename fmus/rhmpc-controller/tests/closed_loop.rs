@@ -147,6 +147,7 @@ fn the_safe_mode_follows_the_heart_or_holds_still() {
             terminal: Terminal::Consistent,
             observer_poles: [0.8, 0.85, 0.9, 0.9],
             disturbance_pole: None,
+            pd_placement: None,
             pp: PlacementSpec {
                 frequency: 24.0,
                 damping: 0.3,

@@ -1,225 +1,18 @@
-//! One run of a system: instantiation, initialization, fixed-step multi-rate
-//! stepping, recording, summary.
-//!
-//! Time is `t_n = t0 + n·h`, never accumulated. A component with step factor
-//! m communicates at every n divisible by m, with step m·h; its outputs after a
-//! step to t_{n+m} are published when the master reaches t_{n+m}, so between
-//! its steps consumers see them held.
+//! The stepping loop: fixed-step multi-rate Gauss-Seidel or Jacobi over the
+//! plan's operations, values between FMUs and published signals, outputs held
+//! until the master reaches the end of their component's step, rows recorded.
 
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::rc::Rc;
-use std::sync::Arc;
-use std::time::{Duration, Instant};
-
-use armc_fmi2_xml::{ModelDescription, VarType};
+use armc_fmi2_xml::VarType;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use serde::Serialize;
 
-use crate::component::{Component, LoadedFmu, load_fmu, to_fmi_int};
+use super::RunOptions;
+use super::progress::Progress;
+use crate::component::{Component, to_fmi_int};
 use crate::error::MasterError;
-use crate::file_inputs::{self, FileSignal};
-use crate::fmu_log;
-use crate::plan::{FileTarget, Mode, Op, Plan, Source};
-use crate::results::{Format, Recorder, SignalStats};
-use crate::ssp::{ComponentSpec, SystemSpec};
+use crate::file_inputs::FileSignal;
+use crate::plan::{Op, Plan, Source};
+use crate::ssp::SystemSpec;
 use crate::watchdog::Shared;
-
-/// `component.variable=value`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Assignment {
-    /// Component name.
-    pub component: String,
-    /// Variable name.
-    pub variable: String,
-    /// Value as text.
-    pub value: String,
-}
-
-impl Assignment {
-    /// Parses `component.variable=value`.
-    pub fn parse(s: &str) -> Result<Assignment, MasterError> {
-        let (target, value) = s
-            .split_once('=')
-            .ok_or_else(|| MasterError::system(format!("'{s}' is not component.variable=value")))?;
-        let (component, variable) = target
-            .split_once('.')
-            .ok_or_else(|| MasterError::system(format!("'{target}' is not component.variable")))?;
-        Ok(Assignment {
-            component: component.to_owned(),
-            variable: variable.to_owned(),
-            value: value.to_owned(),
-        })
-    }
-}
-
-/// How to run.
-#[derive(Clone, Debug)]
-pub struct RunOptions {
-    /// Overrides the system's start time.
-    pub start_time: Option<f64>,
-    /// Overrides the system's stop time.
-    pub stop_time: Option<f64>,
-    /// The relative tolerance given to each FMU's `fmi2SetupExperiment`
-    /// (none by default: the FMUs' own).
-    pub tolerance: Option<f64>,
-    /// Overrides the system's base step.
-    pub step: Option<f64>,
-    /// Parameter and start values, applied after the system's bindings.
-    pub sets: Vec<Assignment>,
-    /// File-driven inputs: `component.variable=PATH[#COL][,hold|,linear]`.
-    pub inputs: Vec<Assignment>,
-    /// Where results.csv and summary.json go.
-    pub out_dir: PathBuf,
-    /// Record every this many seconds (a multiple of the base step); default:
-    /// every base step.
-    pub output_interval: Option<f64>,
-    /// Signals to record (`component.variable`); default: every output.
-    pub record: Option<Vec<String>>,
-    /// The results file's format.
-    pub format: Format,
-    /// The coupling scheme.
-    pub mode: Mode,
-    /// Time each component's FMI calls.
-    pub profile: bool,
-    /// Show a progress bar on a terminal for runs longer than a second.
-    pub progress: bool,
-    /// Appended to component names to make instance names unique (sweeps).
-    pub instance_suffix: String,
-    /// Stop the run when one FMI call lasts longer than this (a hung FMU);
-    /// the run then steps on a thread of its own (see [`crate::watchdog`]).
-    pub call_time_limit: Option<Duration>,
-}
-
-impl RunOptions {
-    /// Defaults: the system's own times, Gauss-Seidel, everything recorded.
-    pub fn new(out_dir: impl Into<PathBuf>) -> RunOptions {
-        RunOptions {
-            start_time: None,
-            stop_time: None,
-            tolerance: None,
-            step: None,
-            sets: Vec::new(),
-            inputs: Vec::new(),
-            out_dir: out_dir.into(),
-            output_interval: None,
-            record: None,
-            format: Format::Csv,
-            mode: Mode::GaussSeidel,
-            profile: false,
-            progress: false,
-            instance_suffix: String::new(),
-            call_time_limit: None,
-        }
-    }
-}
-
-/// Per component in the summary.
-#[derive(Clone, Debug, Serialize)]
-pub struct ComponentSummary {
-    /// Component name.
-    pub name: String,
-    /// The FMU file.
-    pub fmu: String,
-    /// The FMU's `modelName` (None where its description could not be read).
-    pub model_name: Option<String>,
-    /// The FMU's `guid`.
-    pub guid: Option<String>,
-    /// The FMU's `version` attribute, where it has one.
-    pub version: Option<String>,
-    /// Step factor.
-    pub step_factor: u64,
-    /// Seconds inside its FMI calls (with --profile).
-    pub fmi_time_s: Option<f64>,
-    /// Number of its FMI calls (with --profile).
-    pub fmi_calls: Option<u64>,
-}
-
-/// `summary.json`.
-#[derive(Clone, Debug, Serialize)]
-pub struct Summary {
-    /// The version of the master that ran ([`crate::build_info::VERSION`]).
-    pub armc_version: String,
-    /// The source revision it was built from
-    /// ([`crate::build_info::SOURCE_REVISION`]).
-    pub source_revision: String,
-    /// The system's name.
-    pub system: String,
-    /// Coupling scheme.
-    pub mode: String,
-    /// Start time (s).
-    pub start_time: f64,
-    /// Stop time (s).
-    pub stop_time: f64,
-    /// Base step (s).
-    pub step: f64,
-    /// Base steps completed.
-    pub steps: u64,
-    /// Simulated time reached (s).
-    pub simulated_time_s: f64,
-    /// Wall-clock time of the run, loading and initialization included (s).
-    pub wall_time_s: f64,
-    /// Simulated seconds per wall-clock second.
-    pub real_time_factor: f64,
-    /// Wall time outside FMI calls (with --profile).
-    pub master_time_s: Option<f64>,
-    /// Components.
-    pub components: Vec<ComponentSummary>,
-    /// Statistics of the recorded signals.
-    pub signals: BTreeMap<String, SignalStats>,
-    /// The results file.
-    pub results: String,
-    /// Why the run stopped early, if it did.
-    pub error: Option<String>,
-}
-
-/// A run's summary and, if it failed, why.
-#[derive(Debug)]
-pub struct Outcome {
-    /// Always written to summary.json.
-    pub summary: Summary,
-    /// The failure, if any; results up to it are on disk.
-    pub error: Option<MasterError>,
-}
-
-struct Progress {
-    bar: Option<indicatif::ProgressBar>,
-    enabled: bool,
-    started: Instant,
-    total: u64,
-}
-
-impl Progress {
-    fn tick(&mut self, n: u64) {
-        if !self.enabled || !n.is_multiple_of(256) {
-            return;
-        }
-        if self.bar.is_none() && self.started.elapsed() > Duration::from_secs(1) {
-            use std::io::IsTerminal;
-            if std::io::stderr().is_terminal() {
-                let bar = indicatif::ProgressBar::new(self.total);
-                bar.set_style(
-                    indicatif::ProgressStyle::with_template(
-                        "{bar:40} {pos}/{len} steps, {elapsed} elapsed, {eta} left",
-                    )
-                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-                );
-                self.bar = Some(bar);
-            } else {
-                self.enabled = false;
-            }
-        }
-        if let Some(b) = &self.bar {
-            b.set_position(n);
-        }
-    }
-
-    fn finish(&self) {
-        if let Some(b) = &self.bar {
-            b.finish_and_clear();
-        }
-    }
-}
 
 /// Output values of a component not yet visible to the others.
 #[derive(Clone, Default)]
@@ -541,8 +334,9 @@ impl Hot<'_> {
 type HotFailure = (usize, &'static str, f64, fmi::fmi2::Fmi2Error);
 
 /// Everything a run holds while it runs.
-struct Run {
-    components: Vec<Component>,
+pub(super) struct Run {
+    /// The instances, in the system's order.
+    pub(super) components: Vec<Component>,
     plan: Plan,
     files: Vec<FileSignal>,
     /// Published value of every output signal.
@@ -554,6 +348,18 @@ struct Run {
 }
 
 impl Run {
+    /// A run of `components` by `plan`, with the file-driven inputs `files`.
+    pub(super) fn new(components: Vec<Component>, plan: Plan, files: Vec<FileSignal>) -> Run {
+        Run {
+            pending: vec![Pending::default(); components.len()],
+            published: vec![0.0; plan.outputs.len()],
+            components,
+            plan,
+            files,
+            scratch: Vec::new(),
+        }
+    }
+
     fn source(&self, s: Source, t: f64) -> f64 {
         match s {
             Source::Output(o) => self.published[o],
@@ -869,364 +675,6 @@ impl Run {
     }
 }
 
-fn positive(v: f64, what: &str) -> Result<f64, MasterError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(MasterError::system(format!(
-            "{what} {v} is not a positive number"
-        )))
-    }
-}
-
-/// The number of base steps of `h` in `span`, which must be a whole number.
-fn whole_steps(span: f64, h: f64, what: &str) -> Result<u64, MasterError> {
-    let n = (span / h).round();
-    if n < 0.0 || (n * h - span).abs() > 1e-9 * span.abs().max(h) {
-        return Err(MasterError::system(format!(
-            "{what} {span} s is not a whole number of base steps of {h} s"
-        )));
-    }
-    Ok(n as u64)
-}
-
-/// Runs `system`, writing `results.csv` and `summary.json` into the output
-/// directory. Both are written also when the run fails.
-pub fn run(system: &SystemSpec, opts: &RunOptions) -> Outcome {
-    match opts.call_time_limit {
-        None => run_here(system, opts, &Shared::new(false)),
-        Some(limit) => run_watched(system, opts, limit),
-    }
-}
-
-/// The summary before anything ran.
-fn base_summary(system: &SystemSpec, opts: &RunOptions) -> Summary {
-    Summary {
-        armc_version: crate::build_info::VERSION.to_owned(),
-        source_revision: crate::build_info::SOURCE_REVISION.to_owned(),
-        system: system.name.clone(),
-        mode: opts.mode.name().to_owned(),
-        start_time: opts.start_time.unwrap_or(system.start_time),
-        stop_time: opts.stop_time.or(system.stop_time).unwrap_or(f64::NAN),
-        step: opts.step.or(system.step).unwrap_or(f64::NAN),
-        steps: 0,
-        simulated_time_s: 0.0,
-        wall_time_s: 0.0,
-        real_time_factor: 0.0,
-        master_time_s: None,
-        components: Vec::new(),
-        signals: BTreeMap::new(),
-        results: opts
-            .out_dir
-            .join(opts.format.file_name())
-            .display()
-            .to_string(),
-        error: None,
-    }
-}
-
-/// Completes `summary` after the run and writes summary.json.
-fn finish(
-    mut summary: Summary,
-    error: Option<MasterError>,
-    started: Instant,
-    (signals, steps): (BTreeMap<String, SignalStats>, u64),
-    opts: &RunOptions,
-) -> Outcome {
-    summary.signals = signals;
-    summary.steps = steps;
-    let wall = started.elapsed().as_secs_f64();
-    summary.wall_time_s = wall;
-    summary.simulated_time_s = summary.steps as f64 * summary.step;
-    summary.real_time_factor = if wall > 0.0 {
-        summary.simulated_time_s / wall
-    } else {
-        0.0
-    };
-    if opts.profile {
-        let fmi: f64 = summary.components.iter().filter_map(|c| c.fmi_time_s).sum();
-        summary.master_time_s = Some((wall - fmi).max(0.0));
-    }
-    summary.error = error.as_ref().map(ToString::to_string);
-    if let Err(e) = write_summary(&opts.out_dir.join("summary.json"), &summary) {
-        return Outcome {
-            summary,
-            error: Some(error.unwrap_or(e)),
-        };
-    }
-    Outcome { summary, error }
-}
-
-/// A run on the calling thread.
-fn run_here(system: &SystemSpec, opts: &RunOptions, shared: &Shared) -> Outcome {
-    let started = Instant::now();
-    let mut summary = base_summary(system, opts);
-    let error = run_inner(system, opts, shared, &mut summary.components).err();
-    if shared.is_abandoned() {
-        // The watcher has reported this run; it ended long after its limit.
-        return Outcome { summary, error };
-    }
-    finish(
-        summary,
-        error,
-        started,
-        (shared.close(), shared.steps()),
-        opts,
-    )
-}
-
-/// A run stepping on its own thread, stopped when a call outlasts `limit`.
-fn run_watched(system: &SystemSpec, opts: &RunOptions, limit: Duration) -> Outcome {
-    let started = Instant::now();
-    let shared = Arc::new(Shared::new(true));
-    let (sys, o, sh) = (system.clone(), opts.clone(), shared.clone());
-    let worker = std::thread::Builder::new()
-        .name(format!("armc-run {}", system.name))
-        .spawn(move || run_here(&sys, &o, &sh));
-    let worker = match worker {
-        Ok(w) => w,
-        Err(e) => {
-            let e = MasterError::system(format!("cannot start the run's thread: {e}"));
-            return finish(
-                base_summary(system, opts),
-                Some(e),
-                started,
-                (BTreeMap::new(), 0),
-                opts,
-            );
-        }
-    };
-    let poll = (limit / 20).clamp(Duration::from_millis(1), Duration::from_millis(100));
-    let watch = shared.watch.clone().expect("a watched run");
-    loop {
-        if worker.is_finished() {
-            return worker.join().unwrap_or_else(|_| {
-                let e = MasterError::system("the run's thread panicked");
-                finish(
-                    base_summary(system, opts),
-                    Some(e),
-                    started,
-                    (shared.close(), shared.steps()),
-                    opts,
-                )
-            });
-        }
-        std::thread::sleep(poll);
-        if let Some(call) = watch.overdue(limit) {
-            // Nothing more is written by the stuck thread; the thread and its
-            // instances are left as they are (detached, never freed).
-            let name = system
-                .components
-                .get(call.component)
-                .map_or("?", |c| c.name.as_str());
-            let e = MasterError::fmi(
-                name,
-                call.call,
-                call.time,
-                format!(
-                    "did not return within the call time limit of {} s; the run is stopped \
-                     and the instance abandoned (not freed)",
-                    limit.as_secs_f64()
-                ),
-            );
-            let mut summary = base_summary(system, opts);
-            // The instances are abandoned in the watched thread: the
-            // descriptions are read again from the FMU files.
-            summary.components = system
-                .components
-                .iter()
-                .map(|c| {
-                    component_summary(c, crate::ssp::read_description(&c.source).ok().as_ref())
-                })
-                .collect();
-            let results = (shared.abandon(), shared.steps());
-            return finish(summary, Some(e), started, results, opts);
-        }
-    }
-}
-
-/// `md`: the FMU's description, where it was read.
-fn component_summary(spec: &ComponentSpec, md: Option<&ModelDescription>) -> ComponentSummary {
-    ComponentSummary {
-        name: spec.name.clone(),
-        fmu: spec.source.display().to_string(),
-        model_name: md.map(|m| m.model_name.clone()),
-        guid: md.map(|m| m.guid.clone()),
-        version: md.and_then(|m| m.version.clone()),
-        step_factor: spec.step_factor,
-        fmi_time_s: None,
-        fmi_calls: None,
-    }
-}
-
-fn write_summary(path: &Path, s: &Summary) -> Result<(), MasterError> {
-    let text = serde_json::to_string_pretty(s).map_err(|e| MasterError::system(e.to_string()))?;
-    std::fs::write(path, text + "\n")
-        .map_err(|e| MasterError::system(format!("{}: {e}", path.display())))
-}
-
-fn run_inner(
-    system: &SystemSpec,
-    opts: &RunOptions,
-    shared: &Shared,
-    components_out: &mut Vec<ComponentSummary>,
-) -> Result<(), MasterError> {
-    fmu_log::install(true);
-    std::fs::create_dir_all(&opts.out_dir)
-        .map_err(|e| MasterError::system(format!("{}: {e}", opts.out_dir.display())))?;
-    let t0 = opts.start_time.unwrap_or(system.start_time);
-    if !t0.is_finite() {
-        return Err(MasterError::system(format!(
-            "start time {t0} s is not a finite number"
-        )));
-    }
-    let h = positive(
-        opts.step.or(system.step).ok_or_else(|| {
-            MasterError::system(format!(
-                "{}: no base step: give --step, an oms:FixedStepMaster or osp:FixedStepAlgorithm annotation (a system), or a DefaultExperiment stepSize (a bare FMU)",
-                system.path.display()
-            ))
-        })?,
-        "the base step",
-    )?;
-    let stop = opts.stop_time.or(system.stop_time).ok_or_else(|| {
-        MasterError::system(format!(
-            "{}: no stop time: give --stop-time or a DefaultExperiment",
-            system.path.display()
-        ))
-    })?;
-    if !(stop.is_finite() && stop >= t0) {
-        return Err(MasterError::system(format!(
-            "stop time {stop} s is before the start time {t0} s"
-        )));
-    }
-    let n_steps = whole_steps(stop - t0, h, "the simulated span")?;
-    let record_every = match opts.output_interval {
-        Some(i) => whole_steps(
-            positive(i, "the output interval")?,
-            h,
-            "the output interval",
-        )?
-        .max(1),
-        None => 1,
-    };
-
-    // Load each FMU file once; instantiate each component.
-    let mut loaded: Vec<(PathBuf, Rc<LoadedFmu>)> = Vec::new();
-    let mut components: Vec<Component> = Vec::new();
-    for spec in &system.components {
-        let fmu = match loaded.iter().find(|(p, _)| *p == spec.source) {
-            Some((_, f)) => f.clone(),
-            None => {
-                let f = Rc::new(load_fmu(&spec.source, &spec.name)?);
-                loaded.push((spec.source.clone(), f.clone()));
-                f
-            }
-        };
-        components_out.push(component_summary(spec, Some(&fmu.md)));
-        let instance_name = format!("{}{}", spec.name, opts.instance_suffix);
-        components.push(Component::new(
-            &spec.name,
-            &instance_name,
-            fmu,
-            spec.step_factor,
-            opts.profile,
-        )?);
-    }
-    let comp_index = |name: &str| -> Result<usize, MasterError> {
-        components
-            .iter()
-            .position(|c| c.name == name)
-            .ok_or_else(|| {
-                let names: Vec<&str> = components.iter().map(|c| c.name.as_str()).collect();
-                MasterError::system(format!(
-                    "no component '{name}' (components: {})",
-                    names.join(", ")
-                ))
-            })
-    };
-    let mut files = Vec::new();
-    let mut targets = Vec::new();
-    for a in &opts.inputs {
-        targets.push(FileTarget {
-            comp: comp_index(&a.component)?,
-            variable: a.variable.clone(),
-        });
-        files.push(file_inputs::read_spec(&a.value)?);
-    }
-    let mut plan = Plan::new(&components, &system.connections, &targets, opts.mode)?;
-
-    let recorded: Vec<usize> = match &opts.record {
-        None => (0..plan.outputs.len()).collect(),
-        Some(names) => names
-            .iter()
-            .map(|n| {
-                plan.outputs.iter().position(|o| o.name == *n).ok_or_else(|| {
-                    MasterError::system(format!("--record {n}: not an output of the system (outputs are component.variable)"))
-                })
-            })
-            .collect::<Result<_, _>>()?,
-    };
-    let mut wanted = vec![false; plan.outputs.len()];
-    recorded.iter().for_each(|o| wanted[*o] = true);
-    plan.read_only(&wanted);
-    let slot = plan.compact();
-    let recorded: Vec<usize> = recorded.iter().map(|o| slot[*o]).collect();
-    shared.set_recorder(Recorder::create_as(
-        &opts.out_dir.join(opts.format.file_name()),
-        recorded
-            .iter()
-            .map(|o| plan.outputs[*o].name.clone())
-            .collect(),
-        opts.format,
-    )?);
-    if let Some(w) = &shared.watch {
-        for (i, c) in components.iter_mut().enumerate() {
-            c.set_watch(w.clone(), i);
-        }
-    }
-
-    let mut run = Run {
-        pending: vec![Pending::default(); components.len()],
-        published: vec![0.0; plan.outputs.len()],
-        components,
-        plan,
-        files,
-        scratch: Vec::new(),
-    };
-    let result = simulate(
-        &mut run,
-        system,
-        opts,
-        shared,
-        &recorded,
-        t0,
-        h,
-        stop,
-        n_steps,
-        record_every,
-    );
-    for (c, out) in run.components.iter().zip(components_out.iter_mut()) {
-        if let Some(p) = c.profile() {
-            out.fmi_time_s = Some(p.time.as_secs_f64());
-            out.fmi_calls = Some(p.calls);
-        }
-    }
-    // After fmi2Fatal no instance of that FMU may be called, not even freed.
-    let fatal: Vec<*const LoadedFmu> = run
-        .components
-        .iter()
-        .filter(|c| c.fatal)
-        .map(|c| Rc::as_ptr(&c.fmu))
-        .collect();
-    for c in std::mem::take(&mut run.components) {
-        if fatal.contains(&Rc::as_ptr(&c.fmu)) {
-            c.abandon();
-        }
-    }
-    result
-}
-
 /// When rows are written: every `every` base steps from the first, and at
 /// the last step `last`.
 struct RowSchedule {
@@ -1248,8 +696,10 @@ impl RowSchedule {
     }
 }
 
+/// Steps `run` from `t0` to `stop` (`n_steps` base steps of `h`), recording
+/// `recorded` every `record_every` steps and at the last.
 #[allow(clippy::too_many_arguments)]
-fn simulate(
+pub(super) fn simulate(
     run: &mut Run,
     system: &SystemSpec,
     opts: &RunOptions,
@@ -1344,12 +794,7 @@ fn simulate(
             std::iter::once(step).chain(reads)
         })
         .collect();
-    let mut progress = Progress {
-        bar: None,
-        enabled: opts.progress,
-        started: Instant::now(),
-        total: n_steps,
-    };
+    let mut progress = Progress::new(opts.progress, n_steps);
     // Which components are at a communication point of theirs (n a multiple
     // of their step factor), kept by counters: a u64 division per operation
     // and step cost more than the master's other work on small models.
