@@ -220,7 +220,9 @@ pub struct FileTarget {
     pub variable: String,
 }
 
-fn find(components: &[Component], name: &str, what: &str) -> Result<usize, MasterError> {
+/// The index of the component `name`; the error, prefixed with `what`,
+/// lists the components there are.
+pub(crate) fn find(components: &[Component], name: &str, what: &str) -> Result<usize, MasterError> {
     components
         .iter()
         .position(|c| c.name == name)

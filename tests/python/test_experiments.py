@@ -28,6 +28,24 @@ def table_rows(tables_md, keep):
     return rows_of(tables_md.read_text(), keep)
 
 
+def quick_cases(out_name, names):
+    """Runs the cases `names` exactly (closed-loop --quick) into
+    out/<out_name> and returns the text of its tables.md."""
+    out = ROOT / "out" / out_name
+    only = [a for n in names for a in ("--only", n)]
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick", *only,
+                          "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    return (out / "tables.md").read_text()
+
+
+def columns(tables, header_start):
+    """Column index by name of the first table whose header line starts with
+    `header_start`."""
+    header = next(line for line in tables.splitlines() if line.startswith(header_start))
+    return {c.strip(): i for i, c in enumerate(header.strip().strip("|").split("|"))}
+
+
 def rms10(tables, case):
     row = rows_of(tables, lambda c: c == case).get(case)
     if row is None:
@@ -204,18 +222,11 @@ def test_scored_as_the_thesis_scored_the_exact_reference_leaves_the_measurement_
     and outliers included) follows an outlier of the reference: its maximum
     against the truth is over 1 mm (Table 5.4: 1.267 mm), and on the same
     data without outliers it stays under 0.5 mm."""
-    out = ROOT / "out" / "test-experiments-fidelity"
     names = ["RHMPC, exact reference", "RHMPC, exact reference from the measured data",
              "RHMPC, exact reference from the measured data, data without outliers"]
-    only = [a for n in names for a in ("--only", n)]
-    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick", *only,
-                          "--out", str(out)], capture_output=True, text=True)
-    assert res.returncode == 0, res.stderr
-    tables = (out / "tables.md").read_text()
+    tables = quick_cases("test-experiments-fidelity", names)
     rows = rows_of(tables, lambda c: c in names)
-    header = next(line for line in tables.splitlines() if line.startswith("| case | RMS 10 s"))
-    cols = [c.strip() for c in header.strip().strip("|").split("|")]
-    col = {name: i for i, name in enumerate(cols)}
+    col = columns(tables, "| case | RMS 10 s")
     exact = rows["RHMPC, exact reference"]
     truth, measured = float(exact[col["RMS 10 s"]]), float(exact[col["RMS 10 s vs measured"]])
     assert truth < 0.1, truth
@@ -237,18 +248,11 @@ def test_pds_bandwidth_is_bound_by_the_digital_loops_delay():
     bounds it; at 4 kHz, which halves the zero-order hold and the one-sample
     delay of the co-simulated loop, it tracks (measured 0.47 mm). The thesis
     ran its PD in continuous time (Appendix A.2)."""
-    out = ROOT / "out" / "test-experiments-bandwidth"
     names = ["PD at 26 Hz, as shipped", "PD at 26 Hz, rigid-body plant (no structural modes)",
              "PD at 26 Hz, 4 kHz loop (half the hold and the one-sample delay)"]
-    only = [a for n in names for a in ("--only", n)]
-    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--quick", *only,
-                          "--out", str(out)], capture_output=True, text=True)
-    assert res.returncode == 0, res.stderr
-    tables = (out / "tables.md").read_text()
+    tables = quick_cases("test-experiments-bandwidth", names)
     row = rows_of(tables, lambda c: c == "26 Hz")["26 Hz"]
-    header = next(line for line in tables.splitlines() if line.startswith("| PD |"))
-    cols = [c.strip() for c in header.strip().strip("|").split("|")]
-    cell = {name: row[i] for i, name in enumerate(cols)}
+    cell = {name: row[i] for name, i in columns(tables, "| PD |").items()}
     assert cell["as shipped"] == "diverged", cell
     assert cell["rigid-body plant (no structural modes)"] == "diverged", cell
     rms = float(cell["4 kHz loop (half the hold and the one-sample delay)"].split("/")[0])

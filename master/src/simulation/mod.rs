@@ -222,23 +222,15 @@ fn run_inner(
             opts.profile,
         )?);
     }
-    let comp_index = |name: &str| -> Result<usize, MasterError> {
-        components
-            .iter()
-            .position(|c| c.name == name)
-            .ok_or_else(|| {
-                let names: Vec<&str> = components.iter().map(|c| c.name.as_str()).collect();
-                MasterError::system(format!(
-                    "no component '{name}' (components: {})",
-                    names.join(", ")
-                ))
-            })
-    };
     let mut files = Vec::new();
     let mut targets = Vec::new();
     for a in &opts.inputs {
         targets.push(FileTarget {
-            comp: comp_index(&a.component)?,
+            comp: crate::plan::find(
+                &components,
+                &a.component,
+                &format!("--input {}.{}", a.component, a.variable),
+            )?,
             variable: a.variable.clone(),
         });
         files.push(file_inputs::read_spec(&a.value)?);
