@@ -249,11 +249,53 @@ fn data_sets(zero_phase: &Path) -> [(&'static str, &'static str, Vec<String>, [T
     ]
 }
 
-/// Data set (a)'s recording: HeartMotion's raw samples, which the estimator
-/// filters forward and backward.
-fn zero_phase_file(o: &Options) -> PathBuf {
-    std::path::absolute(o.out.join("data-set-a").join("results.csv"))
-        .unwrap_or_else(|_| o.out.join("data-set-a").join("results.csv"))
+/// Data set (a)'s recording number `i`: HeartMotion's raw samples, which the
+/// estimator filters forward and backward (one recording per heart the data
+/// set (a) cases ask for; 0 is the default heart's).
+fn zero_phase_file(o: &Options, i: usize) -> PathBuf {
+    let dir = if i == 0 {
+        "data-set-a".to_string()
+    } else {
+        format!("data-set-a-{i}")
+    };
+    let path = o.out.join(dir).join("results.csv");
+    std::path::absolute(&path).unwrap_or(path)
+}
+
+/// HeartMotion parameters that do not change its samples (only how they are
+/// delivered, or the preview).
+const SAMPLE_FREE: [&str; 2] = ["heart.interpolation=", "heart.preview"];
+
+/// Points each data set (a) case at the recording of its own heart (its
+/// `heart.*` assignments that change the samples) and returns the
+/// recordings to make: path and those assignments.
+fn zero_phase_recordings(o: &Options, cases: &mut [Case]) -> Vec<(PathBuf, Vec<String>)> {
+    let mut hearts: Vec<Vec<String>> = Vec::new();
+    for c in cases.iter_mut().filter(|c| c.table == "5.2") {
+        let heart: Vec<String> = c
+            .sets
+            .iter()
+            .filter(|s| s.starts_with("heart.") && !SAMPLE_FREE.iter().any(|p| s.starts_with(p)))
+            .cloned()
+            .collect();
+        let i = hearts.iter().position(|h| *h == heart).unwrap_or_else(|| {
+            hearts.push(heart);
+            hearts.len() - 1
+        });
+        let file = format!("est.zeroPhaseFile={}", zero_phase_file(o, i).display());
+        for s in c
+            .sets
+            .iter_mut()
+            .filter(|s| s.starts_with("est.zeroPhaseFile="))
+        {
+            s.clone_from(&file);
+        }
+    }
+    hearts
+        .into_iter()
+        .enumerate()
+        .map(|(i, h)| (zero_phase_file(o, i), h))
+        .collect()
 }
 
 /// The suffix that names a case of data set `table` (none for Table 5.4's,
@@ -283,7 +325,7 @@ fn cases(o: &Options) -> Vec<Case> {
         ("RHMPC, adaptive template (ours)", "est.mode=2"),
     ];
     let mut v = Vec::new();
-    for (table, _, data, figures) in data_sets(&zero_phase_file(o)) {
+    for (table, _, data, figures) in data_sets(&zero_phase_file(o, 0)) {
         for (k, (name, mode)) in estimators.iter().enumerate() {
             let mut sets = data.clone();
             sets.push(mode.to_string());
@@ -326,10 +368,9 @@ fn cases(o: &Options) -> Vec<Case> {
         for c in with {
             let mut sets = c.sets.clone();
             sets.push("heart.outlierRate=0".into());
-            // And, on data set (b) (the variability rows below are (c)'s;
-            // (a)'s zero-phase recording is of the default heart), the
-            // estimators with more heart-rate variability.
-            if table == "5.3" && k_of(&c.name).is_some_and(|k| k > 0) {
+            // And, on data sets (a) and (b) (the variability rows below are
+            // (c)'s), the estimators with more heart-rate variability.
+            if table != "5.4" && k_of(&c.name).is_some_and(|k| k > 0) {
                 let mut sets = c.sets.clone();
                 sets.push(format!("heart.heartRateStd={}", HRV_STDS[1]));
                 v.push(Case {
@@ -730,7 +771,7 @@ fn more_variability(name: &str) -> String {
 fn explanatory(c: &Case) -> bool {
     c.table == "bandwidth"
         || c.name.ends_with(&without_outliers(""))
-        || (c.table == "5.3" && c.name.ends_with(&more_variability("")))
+        || (matches!(c.table, "5.2" | "5.3") && c.name.ends_with(&more_variability("")))
 }
 
 /// The name of a bandwidth case.
@@ -989,15 +1030,23 @@ fn figures(results: &Path, dir: &Path, t0: f64) -> Result<Vec<PathBuf>, String> 
     Ok(written)
 }
 
-/// Records data set (a)'s raw samples: HeartMotion alone at its data rate
-/// (`systems/heart_samples.ssd`, hold: the samples themselves), with the
-/// `heart.*` assignments of `--set`, for `stop` s and one more.
-fn record_zero_phase_file(o: &Options, stop: f64) -> Result<PathBuf, String> {
-    let path = zero_phase_file(o);
+/// Records data set (a)'s raw samples into `path`: HeartMotion alone at its
+/// data rate (`systems/heart_samples.ssd`, hold: the samples themselves),
+/// with the case's `heart` assignments and those of `--set`, for `stop` s
+/// and one more.
+fn record_zero_phase_file(
+    o: &Options,
+    stop: f64,
+    path: &Path,
+    heart: &[String],
+) -> Result<(), String> {
     let dir = path.parent().unwrap_or(&o.out).to_path_buf();
     let system_path = crate::install_root().join("systems/heart_samples.ssd");
     let system = armc_master::load(&system_path).map_err(err)?;
-    let sets: Vec<&String> = o.sets.iter().filter(|s| s.starts_with("heart.")).collect();
+    let sets: Vec<&String> = heart
+        .iter()
+        .chain(o.sets.iter().filter(|s| s.starts_with("heart.")))
+        .collect();
     if sets.iter().any(|s| s.starts_with("heart.sampleRate=")) {
         return Err(
             "data set (a) is recorded one step per sample at systems/heart_samples.ssd's step \
@@ -1016,7 +1065,7 @@ fn record_zero_phase_file(o: &Options, stop: f64) -> Result<PathBuf, String> {
         r.record = Some(AXES.iter().map(|a| format!("heart.position{a}")).collect());
     })
     .map_err(|e| format!("recording data set (a): {e}"))?;
-    Ok(path)
+    Ok(())
 }
 
 /// The name of the case the default run shows and draws.
@@ -1105,16 +1154,19 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         .system
         .clone()
         .unwrap_or_else(|| root.join("systems/armc_loop.ssd"));
-    let cases = cases(o);
+    let mut cases = cases(o);
+    let recordings = zero_phase_recordings(o, &mut cases);
     let mut systems = vec![armc_master::load(&system_path).map_err(err)?];
     if cases.iter().any(|c| c.system == 1) {
         let p = root.join("systems/armc_loop_whisker.ssd");
         systems.push(armc_master::load(&p).map_err(err)?);
     }
     std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
-    if o.write_systems.is_none() && cases.iter().any(|c| c.table == "5.2") {
+    if o.write_systems.is_none() {
         let stop = o.warmup + if o.quick { 10.0 } else { 56.0 };
-        record_zero_phase_file(o, stop)?;
+        for (path, heart) in &recordings {
+            record_zero_phase_file(o, stop, path, heart)?;
+        }
     }
     // One SSP system per case, the case's parameters bound in it: what runs
     // is what opens elsewhere.
@@ -1780,5 +1832,57 @@ fn bandwidth_table(t: &mut String, cases: &[Case], scores: &[Result<Scored, Stri
             let _ = writeln!(t);
         }
         let _ = writeln!(t);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        o: Options,
+    }
+
+    #[test]
+    fn each_data_set_a_case_is_filtered_from_a_recording_of_its_own_heart() {
+        let o = Cli::parse_from(["closed-loop", "--out", "/tmp/armc-zero-phase"]).o;
+        let mut v = cases(&o);
+        let recordings = zero_phase_recordings(&o, &mut v);
+        // The default heart's (also the exact reference from the measured
+        // data's: the preview does not change the samples), one without
+        // outliers, one with more heart-rate variability.
+        let hearts: Vec<&[String]> = recordings.iter().map(|(_, h)| h.as_slice()).collect();
+        assert_eq!(
+            hearts,
+            [
+                &[][..],
+                &["heart.outlierRate=0".to_string()][..],
+                &["heart.heartRateStd=3".to_string()][..],
+            ],
+            "{recordings:?}"
+        );
+        for c in v.iter().filter(|c| c.table == "5.2") {
+            let file = c
+                .sets
+                .iter()
+                .find_map(|s| s.strip_prefix("est.zeroPhaseFile="))
+                .unwrap();
+            let (path, heart) = recordings
+                .iter()
+                .find(|(p, _)| p.display().to_string() == file)
+                .unwrap_or_else(|| panic!("{}: {file} is no recording", c.name));
+            for s in heart {
+                assert!(c.sets.contains(s), "{}: runs on {path:?}", c.name);
+            }
+        }
+        // Elsewhere no case names a recording.
+        assert!(
+            v.iter()
+                .filter(|c| c.table != "5.2")
+                .all(|c| !c.sets.iter().any(|s| s.starts_with("est.zeroPhaseFile=")))
+        );
     }
 }
