@@ -46,7 +46,7 @@ struct Common {
     /// Base communication step (s); default: the system's annotation
     #[arg(long)]
     step: Option<f64>,
-    /// Drive an input from a file: component.variable=PATH[#COLUMN|#CHANNEL][,hold|,linear];
+    /// Drive an input from a file: `component.variable=PATH[#COLUMN|#CHANNEL][,hold|,linear]`;
     /// a CSV file alone (PATH.csv) drives every input its columns name
     /// (component.variable, or the variable of a bare FMU), linearly
     #[arg(long = "input", value_name = "C.V=FILE")]

@@ -26,7 +26,7 @@ const ROW_GROUP_VALUES: usize = 1 << 20;
 
 /// Rows per row group for `width` columns: 4,096 at most, so that the last
 /// group, encoded after the last step, keeps the run's tail short; fewer for
-/// wide files, so that a group holds at most [`ROW_GROUP_VALUES`] values
+/// wide files, so that a group holds at most `ROW_GROUP_VALUES` values
 /// (but never under 1,024 rows).
 pub fn row_group(width: usize) -> usize {
     (ROW_GROUP_VALUES / width.max(1)).clamp(1024, 4096)

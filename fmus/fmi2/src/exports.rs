@@ -253,7 +253,7 @@ pub unsafe fn instantiate<M: Model>(
 /// `fmi2FreeInstance`.
 ///
 /// # Safety
-/// As [`with_instance`].
+/// As `with_instance`.
 pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
     guard((), || {
         if c.is_null() {
@@ -293,7 +293,7 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
 /// `fmi2SetDebugLogging`.
 ///
 /// # Safety
-/// As [`with_instance`]; `categories` holds `n` strings.
+/// As `with_instance`; `categories` holds `n` strings.
 pub unsafe fn set_debug_logging<M: Model>(
     c: Fmi2Component,
     logging_on: Fmi2Boolean,
@@ -319,7 +319,7 @@ pub unsafe fn set_debug_logging<M: Model>(
 /// `fmi2SetupExperiment`.
 ///
 /// # Safety
-/// As [`with_instance`].
+/// As `with_instance`.
 pub unsafe fn setup_experiment<M: Model>(
     c: Fmi2Component,
     _tolerance_defined: Fmi2Boolean,
@@ -344,7 +344,7 @@ macro_rules! simple {
         #[$doc]
         ///
         /// # Safety
-        /// As [`with_instance`].
+        /// As `with_instance`.
         pub unsafe fn $fn_name<M: Model>(c: Fmi2Component) -> Fmi2Status {
             // SAFETY: forwarded contract.
             unsafe { with_instance::<M>(c, Function::$function, |inst| inst.$method()) }
@@ -368,7 +368,7 @@ macro_rules! get_set {
         #[doc = concat!("`", stringify!($get_fn), "`.")]
         ///
         /// # Safety
-        /// As [`with_instance`]; `vr` and `value` hold `nvr` elements.
+        /// As `with_instance`; `vr` and `value` hold `nvr` elements.
         pub unsafe fn $get<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut $t) -> Fmi2Status {
             // SAFETY: forwarded contracts.
             unsafe {
@@ -384,7 +384,7 @@ macro_rules! get_set {
         #[doc = concat!("`", stringify!($set_fn), "`.")]
         ///
         /// # Safety
-        /// As [`with_instance`]; `vr` and `value` hold `nvr` elements.
+        /// As `with_instance`; `vr` and `value` hold `nvr` elements.
         pub unsafe fn $set<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const $t) -> Fmi2Status {
             // SAFETY: forwarded contracts.
             unsafe {
@@ -408,7 +408,7 @@ get_set! {
 /// `fmi2GetString`.
 ///
 /// # Safety
-/// As [`with_instance`]; `vr` and `value` hold `nvr` elements.
+/// As `with_instance`; `vr` and `value` hold `nvr` elements.
 pub unsafe fn get_string<M: Model>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
@@ -429,7 +429,7 @@ pub unsafe fn get_string<M: Model>(
 /// `fmi2SetString`.
 ///
 /// # Safety
-/// As [`with_instance`]; `vr` and `value` hold `nvr` elements, each string NULL
+/// As `with_instance`; `vr` and `value` hold `nvr` elements, each string NULL
 /// or NUL-terminated.
 pub unsafe fn set_string<M: Model>(
     c: Fmi2Component,
@@ -455,7 +455,7 @@ pub unsafe fn set_string<M: Model>(
 /// `fmi2GetFMUstate`.
 ///
 /// # Safety
-/// As [`with_instance`]; `state` points at a writable `fmi2FMUstate`.
+/// As `with_instance`; `state` points at a writable `fmi2FMUstate`.
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
     // SAFETY: forwarded contracts.
     unsafe {
@@ -475,7 +475,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
 /// `fmi2SetFMUstate`.
 ///
 /// # Safety
-/// As [`with_instance`].
+/// As `with_instance`.
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
     // SAFETY: forwarded contract; the state pointer is only compared, never read.
     unsafe {
@@ -492,7 +492,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> 
 /// `fmi2FreeFMUstate`.
 ///
 /// # Safety
-/// As [`with_instance`]; `state` points at a writable `fmi2FMUstate`.
+/// As `with_instance`; `state` points at a writable `fmi2FMUstate`.
 pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
     // SAFETY: forwarded contracts.
     unsafe {
@@ -514,7 +514,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
 /// `fmi2SerializedFMUstateSize`.
 ///
 /// # Safety
-/// As [`with_instance`]; `size` is writable.
+/// As `with_instance`; `size` is writable.
 pub unsafe fn serialized_fmu_state_size<M: Model>(
     c: Fmi2Component,
     state: Fmi2FmuState,
@@ -537,7 +537,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 /// `fmi2SerializeFMUstate`.
 ///
 /// # Safety
-/// As [`with_instance`]; `buffer` holds `size` writable bytes.
+/// As `with_instance`; `buffer` holds `size` writable bytes.
 pub unsafe fn serialize_fmu_state<M: Model>(
     c: Fmi2Component,
     state: Fmi2FmuState,
@@ -567,7 +567,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 /// `fmi2DeSerializeFMUstate`.
 ///
 /// # Safety
-/// As [`with_instance`]; `buffer` holds `size` readable bytes; `state` is writable.
+/// As `with_instance`; `buffer` holds `size` readable bytes; `state` is writable.
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: Fmi2Component,
     buffer: *const Fmi2Byte,
@@ -601,7 +601,7 @@ fn unsupported(inst: &Instance<impl Model>, f: Function, why: &str) -> CallResul
 /// `fmi2GetDirectionalDerivative`: not provided.
 ///
 /// # Safety
-/// As [`with_instance`]; no other pointer is read.
+/// As `with_instance`; no other pointer is read.
 pub unsafe fn get_directional_derivative<M: Model>(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -618,7 +618,7 @@ pub unsafe fn get_directional_derivative<M: Model>(c: Fmi2Component) -> Fmi2Stat
 /// `fmi2SetRealInputDerivatives`: inputs are held over a step, not interpolated.
 ///
 /// # Safety
-/// As [`with_instance`]; no other pointer is read.
+/// As `with_instance`; no other pointer is read.
 pub unsafe fn set_real_input_derivatives<M: Model>(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -635,7 +635,7 @@ pub unsafe fn set_real_input_derivatives<M: Model>(c: Fmi2Component) -> Fmi2Stat
 /// `fmi2GetRealOutputDerivatives`: not provided.
 ///
 /// # Safety
-/// As [`with_instance`]; no other pointer is read.
+/// As `with_instance`; no other pointer is read.
 pub unsafe fn get_real_output_derivatives<M: Model>(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -652,7 +652,7 @@ pub unsafe fn get_real_output_derivatives<M: Model>(c: Fmi2Component) -> Fmi2Sta
 /// `fmi2DoStep`.
 ///
 /// # Safety
-/// As [`with_instance`].
+/// As `with_instance`.
 pub unsafe fn do_step<M: Model>(
     c: Fmi2Component,
     t: f64,
@@ -666,7 +666,7 @@ pub unsafe fn do_step<M: Model>(
 /// `fmi2CancelStep`: never allowed, since no step is ever pending.
 ///
 /// # Safety
-/// As [`with_instance`].
+/// As `with_instance`.
 pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -690,7 +690,7 @@ fn status_kind_name(kind: Fmi2StatusKind) -> String {
 /// for the kinds this function serves, `None` for the others.
 ///
 /// # Safety
-/// As [`with_instance`]; `value` is writable.
+/// As `with_instance`; `value` is writable.
 unsafe fn status_query<M: Model, T>(
     c: Fmi2Component,
     f: Function,
@@ -719,7 +719,7 @@ unsafe fn status_query<M: Model, T>(
 /// `fmi2GetStatus`.
 ///
 /// # Safety
-/// As [`status_query`].
+/// As `status_query`.
 pub unsafe fn get_status<M: Model>(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
@@ -732,7 +732,7 @@ pub unsafe fn get_status<M: Model>(
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
 ///
 /// # Safety
-/// As [`status_query`].
+/// As `status_query`.
 pub unsafe fn get_real_status<M: Model>(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
@@ -749,7 +749,7 @@ pub unsafe fn get_real_status<M: Model>(
 /// `fmi2GetIntegerStatus`: no integer status kind exists in FMI 2.0.
 ///
 /// # Safety
-/// As [`status_query`].
+/// As `status_query`.
 pub unsafe fn get_integer_status<M: Model>(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
@@ -764,7 +764,7 @@ pub unsafe fn get_integer_status<M: Model>(
 /// `fmi2GetBooleanStatus`: `fmi2Terminated`.
 ///
 /// # Safety
-/// As [`status_query`].
+/// As `status_query`.
 pub unsafe fn get_boolean_status<M: Model>(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
@@ -784,7 +784,7 @@ pub unsafe fn get_boolean_status<M: Model>(
 /// `fmi2GetStringStatus`: no step is ever pending, so no pending status exists.
 ///
 /// # Safety
-/// As [`status_query`].
+/// As `status_query`.
 pub unsafe fn get_string_status<M: Model>(
     c: Fmi2Component,
     kind: Fmi2StatusKind,

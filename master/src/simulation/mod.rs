@@ -6,9 +6,10 @@
 //! step to t_{n+m} are published when the master reaches t_{n+m}, so between
 //! its steps consumers see them held.
 
-//! The set-up lives here (loading, instantiation, the plan), the stepping
-//! loop in [`stepping`], the options in [`options`], the summary in
-//! [`summary`].
+//! The set-up lives here (loading, instantiation, the plan); the private
+//! modules hold the stepping loop (`stepping`), the options (`options`:
+//! [`RunOptions`], [`Assignment`]), the summary (`summary`: [`Summary`]) and
+//! the progress line (`progress`).
 
 mod options;
 mod progress;
