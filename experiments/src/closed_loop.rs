@@ -691,11 +691,18 @@ const BASELINE_BANDWIDTHS: [(&str, &[&str], &[f64]); 2] = [
     ),
 ];
 
+/// The bandwidth candidates the explanations name.
+const SHIPPED: &str = "as shipped";
+const RIGID_BODY: &str = "rigid-body plant (no structural modes)";
+const LOOP_4KHZ: &str = "4 kHz loop (half the hold and the one-sample delay)";
+const LOOP_8KHZ: &str =
+    "8 kHz loop, reference from the measured data (near the thesis's continuous PD, A.2)";
+
 /// The loop as shipped, and the candidates for what keeps the baselines from
 /// the thesis's gains, one changed at a time: the name, what it sets, and a
 /// base step other than 0.5 ms.
 const BANDWIDTH_CANDIDATES: [(&str, &[&str], Option<f64>); 7] = [
-    ("as shipped", &[], None),
+    (SHIPPED, &[], None),
     (
         "reference from the measured data",
         &["heart.previewMeasured=true"],
@@ -717,12 +724,12 @@ const BANDWIDTH_CANDIDATES: [(&str, &[&str], Option<f64>); 7] = [
         None,
     ),
     (
-        "rigid-body plant (no structural modes)",
+        RIGID_BODY,
         &["plant.model=rigid_body", "ctrl.rigidBodyCompensation=true"],
         None,
     ),
     (
-        "4 kHz loop (half the hold and the one-sample delay)",
+        LOOP_4KHZ,
         &[
             "est.sampleRate=4000",
             "est.bufferLength=2600",
@@ -732,7 +739,7 @@ const BANDWIDTH_CANDIDATES: [(&str, &[&str], Option<f64>); 7] = [
         Some(0.00025),
     ),
     (
-        "8 kHz loop, reference from the measured data (near the thesis's continuous PD, A.2)",
+        LOOP_8KHZ,
         &[
             "est.sampleRate=8000",
             "est.bufferLength=5200",
@@ -1509,6 +1516,18 @@ struct Figure {
     data: f64,
 }
 
+impl Figure {
+    /// A value of this figure as the tables print it: efforts (N·mm) to 0.1,
+    /// errors (mm) to 0.001.
+    fn show(&self, v: f64) -> String {
+        if self.label.starts_with("effort") {
+            format!("{v:.1}")
+        } else {
+            format!("{v:.3}")
+        }
+    }
+}
+
 /// The thesis's figures of case `c` beside our run's (56 s ones only where
 /// the run lasted 56 s).
 fn figures_of(c: &Case, s: &Scored) -> Vec<Figure> {
@@ -1586,16 +1605,8 @@ fn against_thesis(t: &mut String, cases: &[Case], scores: &[Result<Scored, Strin
                 c.name,
                 f.label,
                 f.thesis,
-                if f.label.starts_with("effort") {
-                    format!("{:.1}", f.truth)
-                } else {
-                    format!("{:.3}", f.truth)
-                },
-                if f.label.starts_with("effort") {
-                    format!("{:.1}", f.data)
-                } else {
-                    format!("{:.3}", f.data)
-                },
+                f.show(f.truth),
+                f.show(f.data),
                 ratio,
                 why
             );
@@ -1746,7 +1757,7 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
             return "unexplained (run the bandwidth cases: --only ' Hz, ')".into();
         };
         let [shipped, rigid, k4, k8] =
-            [0, 4, 5, 6].map(|i| edge(law, BANDWIDTH_CANDIDATES[i].0, runs));
+            [SHIPPED, RIGID_BODY, LOOP_4KHZ, LOOP_8KHZ].map(|name| edge(law, name, runs));
         return format!(
             "{}: a loop that tracks the noise-free reference well spends {lo:.1} N·mm or a little \
              more whatever its law (what following the heart through B.1-B.3 costs; {hi:.1} at \
