@@ -1,4 +1,4 @@
-"""Writes doc/fidelity.md from the closed-loop runs of build-scripts/fidelity:
+"""Writes doc/src/fidelity.md from the closed-loop runs of build-scripts/fidelity:
 the comparison with the thesis and the bandwidth runs of seed 1 (the
 tables' seed), and, held out, the same comparison's verdicts on seeds 2-4.
 
@@ -43,8 +43,8 @@ def main():
         "seeds 1-4, 56 s each, then `build-scripts/fidelity.py`); do not edit by hand. Seed 1 is",
         "the tables' seed; the parameters of the loop were chosen on seed 2 (PD, pole placement,",
         "the estimator's drift) or seed 1 (the adaptive template, the tuned weights), so seeds 3",
-        "and 4 are held out for all of them. How each figure is scored is in README.md",
-        "(\"Scored as the thesis scored\").",
+        "and 4 are held out for all of them. How each figure is scored:",
+        "[Closed-loop experiments](closed-loop.md#scored-as-the-thesis-scored-and-every-figure-beside-the-thesiss).",
         "",
         section(text[1], "Against the thesis"),
         section(text[1], "What keeps PD and pole placement"),

@@ -4,7 +4,7 @@
 //! were built from (12 hex digits), with `-modified` when tracked files
 //! differed from it, else `unknown`.
 //!
-//! The script reruns when the checkout's HEAD, branch, packed refs or index
+//! The script reruns when the checkout's HEAD, branches, packed refs or index
 //! change. An edit to a tracked file that is not yet staged does not rerun
 //! it by itself (cargo cannot watch the whole tree cheaply); the next commit
 //! or `git add` does, and `build-scripts/release` checks the revision before
@@ -41,11 +41,18 @@ fn main() {
 fn from_git(root: &Path) -> Option<String> {
     let commit = git(root, &["rev-parse", "--short=12", "HEAD"])?;
     let git_dir = PathBuf::from(git(root, &["rev-parse", "--absolute-git-dir"])?);
-    for file in ["HEAD", "index", "packed-refs"] {
-        println!("cargo:rerun-if-changed={}", git_dir.join(file).display());
-    }
+    let mut watched: Vec<PathBuf> = ["HEAD", "index", "packed-refs", "refs/heads"]
+        .iter()
+        .map(|f| git_dir.join(f))
+        .collect();
     if let Some(branch) = git(root, &["symbolic-ref", "-q", "HEAD"]) {
-        println!("cargo:rerun-if-changed={}", git_dir.join(branch).display());
+        watched.push(git_dir.join(branch));
+    }
+    // Only files that exist: cargo reruns a script on every build while a
+    // file it watches is missing (a checkout without packed-refs, or whose
+    // branch is only in packed-refs).
+    for file in watched.iter().filter(|f| f.exists()) {
+        println!("cargo:rerun-if-changed={}", file.display());
     }
     let status = git(root, &["status", "--porcelain", "--untracked-files=no"])?;
     Some(if status.is_empty() {

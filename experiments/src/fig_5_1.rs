@@ -75,3 +75,36 @@ pub fn sweep(
     }
     Ok(scores.iter().filter(|s| s.is_err()).count())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The grid is Fig 5.1's (p = 2..9 against T = 10..90 by 10): every cell
+    /// is run once, a failed cell keeps its row with the reason, and the best
+    /// cell is the least error. The error here is a bowl with its minimum at
+    /// the thesis's p = 6, T = 50, so the best cell is known beforehand.
+    #[test]
+    fn every_cell_of_fig_5_1_is_run_and_the_least_error_is_the_best() {
+        let out = std::env::temp_dir().join(format!("armc-fig-5-1-{}", std::process::id()));
+        let failed = sweep(&out, 2, "test", &["effort"], "", |p, t| {
+            if (p, t) == (9, 90) {
+                return Err("made to fail".into());
+            }
+            let e = (p as f64 - 6.0).powi(2) + (t as f64 - 50.0).powi(2) / 100.0;
+            Ok(vec![e, 1.0])
+        })
+        .unwrap();
+        assert_eq!(failed, 1);
+        let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+        let rows: Vec<&str> = csv.lines().skip(1).collect();
+        assert_eq!(rows.len(), 8 * 9);
+        assert!(rows.contains(&"6,50,0,1,"), "{csv}");
+        assert!(
+            rows.iter()
+                .any(|r| r.starts_with("9,90,") && r.contains("made to fail"))
+        );
+        assert!(out.join("sweep.png").is_file());
+        let _ = std::fs::remove_dir_all(&out);
+    }
+}

@@ -18,7 +18,7 @@ use std::process::ExitCode;
 
 use armc_experiments::{closed_loop, ecg_bench, prediction};
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 
 #[derive(Parser)]
 #[command(
@@ -42,6 +42,9 @@ enum Command {
     /// Write noise stress test records: baseline wander, muscle artefact and electrode motion at
     /// 24 to -6 dB SNR (build-scripts/noise-stress scores them)
     NoiseRecords(NoiseArgs),
+    /// Print the command-line reference as Markdown (the guide's cli.md)
+    #[command(hide = true)]
+    CliReference,
 }
 
 #[derive(clap::Args)]
@@ -161,6 +164,10 @@ fn main() -> ExitCode {
                 println!("{}", d.display());
             }
         }),
+        Command::CliReference => {
+            print!("{}", armc_master::cli_reference::markdown(&Cli::command()));
+            Ok(())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

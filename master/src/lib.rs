@@ -9,6 +9,7 @@
 //! results written so far.
 
 pub mod build_info;
+pub mod cli_reference;
 pub mod component;
 pub mod cross_check;
 pub mod error;

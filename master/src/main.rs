@@ -7,7 +7,7 @@ use armc_master::plan::Mode;
 use armc_master::simulation::{Assignment, RunOptions};
 use armc_master::sweep::{self, Axis};
 use armc_master::{MasterError, info, plot, ssp};
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 
 #[derive(Parser)]
 #[command(
@@ -72,6 +72,9 @@ struct Common {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Print the command-line reference as Markdown (the guide's cli.md)
+    #[command(hide = true)]
+    CliReference,
     /// Run a system; writes DIR/results.csv (or .parquet) and DIR/summary.json
     Run {
         #[command(flatten)]
@@ -297,6 +300,10 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
         }
         Command::Info { fmu } => {
             print!("{}", info::info(&fmu)?);
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::CliReference => {
+            print!("{}", armc_master::cli_reference::markdown(&Cli::command()));
             Ok(ExitCode::SUCCESS)
         }
         Command::Plot { results, vars, out } => {

@@ -5,6 +5,10 @@ import sys
 from . import runner
 
 
+#: Seconds a client of a running scheduler waits for its first worker.
+WAIT_FOR_WORKERS = 30.0
+
+
 def connect(scheduler, workers):
     """A Client of `scheduler` (host:port or tcp://...), or of a new local
     cluster of `workers` single-threaded worker processes. Checks that every
@@ -13,6 +17,11 @@ def connect(scheduler, workers):
 
     if scheduler:
         client = Client(scheduler if "://" in scheduler else f"tcp://{scheduler}", timeout=30)
+        # Workers started beside the scheduler may still be connecting.
+        try:
+            client.wait_for_workers(1, timeout=WAIT_FOR_WORKERS)
+        except Exception:  # a timeout: reported below as a scheduler without workers
+            pass
     else:
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None)
@@ -21,7 +30,7 @@ def connect(scheduler, workers):
     missing = [w for w, p in found.items() if p is None]
     if not found:
         client.close()
-        sys.exit("armc_dask: the scheduler has no workers")
+        sys.exit(f"armc_dask: the scheduler has no workers (waited {WAIT_FOR_WORKERS:g} s for one)")
     if missing:
         client.close()
         sys.exit("armc_dask: no `armc` on the PATH of worker(s) " + ", ".join(missing) +

@@ -19,6 +19,10 @@
 //! from Cargo.lock). `ROOT` is the directory that
 //! holds `modeldescriptions/` and `fmus/` (the workspace, or `tests` for the
 //! test FMUs).
+//!
+//! With `--page-dir DIR` (and `--root`) it writes each model's page of the
+//! user guide, `DIR/MODEL.md`, instead: the text of `documentation/index.html`
+//! without its HTML head and licence links (`bash build-scripts/docs`).
 
 mod documentation;
 
@@ -84,13 +88,16 @@ const LICENCE_FILES: [(&str, Option<&str>); 4] = [
     ("THIRD-PARTY-NOTICES.md", None),
 ];
 
-fn package(
-    root: &Path,
-    libs: &LibDirs,
-    licences: &Path,
-    out_dir: &Path,
-    model: &str,
-) -> Result<PathBuf, String> {
+/// A model's description (checked: its name and the workspace's version),
+/// its crate directory and its `doc/model.html` fragment.
+struct Sources {
+    md: armc_fmi2_xml::ModelDescription,
+    xml_path: PathBuf,
+    crate_dir: PathBuf,
+    doc_html: String,
+}
+
+fn sources(root: &Path, model: &str) -> Result<Sources, String> {
     let xml_path = root.join("modeldescriptions").join(format!("{model}.xml"));
     let md = armc_fmi2_xml::read(&xml_path)?;
     if md.model_name != model {
@@ -104,11 +111,46 @@ fn package(
     armc_fmi2_xml::check_version(&md, env!("CARGO_PKG_VERSION"))
         .map_err(|e| format!("{}: {e}", xml_path.display()))?;
     let crate_dir = root.join("fmus").join(snake(model).replace('_', "-"));
+    let doc = crate_dir.join("doc").join("model.html");
+    let doc_html = String::from_utf8(read(&doc)?).map_err(|e| format!("{}: {e}", doc.display()))?;
+    Ok(Sources {
+        md,
+        xml_path,
+        crate_dir,
+        doc_html,
+    })
+}
+
+/// The platforms a shipped FMU carries (build-scripts/build-fmus builds both
+/// where the machine has the Windows toolchain).
+const SHIPPED_PLATFORMS: [&str; 2] = ["linux64", "win64"];
+
+/// Writes the model's page of the user guide, `PAGE_DIR/MODEL.md`.
+fn guide_page(root: &Path, page_dir: &Path, model: &str) -> Result<PathBuf, String> {
+    let s = sources(root, model)?;
+    let page = documentation::guide_page(&s.md, &s.doc_html, &SHIPPED_PLATFORMS);
+    std::fs::create_dir_all(page_dir).map_err(|e| format!("{}: {e}", page_dir.display()))?;
+    let out = page_dir.join(format!("{model}.md"));
+    std::fs::write(&out, page).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(out)
+}
+
+fn package(
+    root: &Path,
+    libs: &LibDirs,
+    licences: &Path,
+    out_dir: &Path,
+    model: &str,
+) -> Result<PathBuf, String> {
+    let Sources {
+        md,
+        xml_path,
+        crate_dir,
+        doc_html,
+    } = sources(root, model)?;
     let lib = libs
         .linux64
         .join(format!("lib{}.so", snake(&md.model_identifier)));
-    let doc = crate_dir.join("doc").join("model.html");
-    let doc_html = String::from_utf8(read(&doc)?).map_err(|e| format!("{}: {e}", doc.display()))?;
 
     let mut entries = Entries::new();
     entries.insert("modelDescription.xml".into(), (read(&xml_path)?, false));
@@ -136,7 +178,7 @@ fn package(
                 &md,
                 &doc_html,
                 if libs.win64.is_some() {
-                    &["linux64", "win64"]
+                    &SHIPPED_PLATFORMS
                 } else {
                     &["linux64"]
                 },
@@ -163,10 +205,11 @@ fn package(
 }
 
 fn run(args: &[String]) -> Result<(), String> {
-    let usage = "usage: fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --licenses DIR --out-dir DIR MODEL...";
+    let usage = "usage: fmu-package --root DIR --lib-dir DIR [--win64-lib-dir DIR] --licenses DIR --out-dir DIR MODEL...\n       fmu-package --root DIR --page-dir DIR MODEL...";
     let (mut root, mut lib_dir, mut out_dir, mut models) = (None, None, None, Vec::new());
     let mut licences = None;
     let mut win64 = None;
+    let mut page_dir = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || {
@@ -180,18 +223,26 @@ fn run(args: &[String]) -> Result<(), String> {
             "--win64-lib-dir" => win64 = Some(PathBuf::from(value()?)),
             "--out-dir" => out_dir = Some(PathBuf::from(value()?)),
             "--licenses" => licences = Some(PathBuf::from(value()?)),
+            "--page-dir" => page_dir = Some(PathBuf::from(value()?)),
             s if s.starts_with("--") => return Err(format!("unknown option {s}; {usage}")),
             s => models.push(s.to_owned()),
         }
+    }
+    if models.is_empty() {
+        return Err(format!("no model named; {usage}"));
+    }
+    if let (Some(root), Some(page_dir)) = (&root, &page_dir) {
+        for m in models {
+            let out = guide_page(root, page_dir, &m).map_err(|e| format!("{m}: {e}"))?;
+            println!("{}", out.display());
+        }
+        return Ok(());
     }
     let (Some(root), Some(lib_dir), Some(out_dir), Some(licences)) =
         (root, lib_dir, out_dir, licences)
     else {
         return Err(usage.to_owned());
     };
-    if models.is_empty() {
-        return Err(format!("no model named; {usage}"));
-    }
     let libs = LibDirs {
         linux64: lib_dir,
         win64,
