@@ -256,6 +256,12 @@ impl Persist for EcgDetector {
             });
             st.period.load(r)?;
         }
+        // Every count the next step's loops run on must be what the input
+        // count implies (a state with one changed would step for hours).
+        self.waves.check_counts(self.n)?;
+        if let Some(s) = &self.second {
+            s.check_counts(self.n)?;
+        }
         Ok(())
     }
 }

@@ -26,7 +26,10 @@
 use std::collections::VecDeque;
 
 use crate::resample::Resampler;
-use crate::state::{Persist, count_of, get_deque, get_opt, push_bounded, put_deque, put_opt};
+use crate::state::{
+    Persist, count_of, expect_at_most, expect_count, get_deque, get_opt, push_bounded, put_deque,
+    put_opt,
+};
 use crate::wavelet::{Dyadic, LEVELS};
 use armc_fmi2::{StateError, StateReader, StateWriter};
 
@@ -276,6 +279,27 @@ impl QrsDetector {
             }
         }
         found
+    }
+
+    /// Checks a restored detector's counts against the `inputs` samples
+    /// taken: the resampler's, the working count, the transform's position,
+    /// and every sample index it holds (none after the working count).
+    pub fn check_counts(&self, inputs: u64) -> Result<(), StateError> {
+        self.resampler.check_counts(inputs)?;
+        let n = self.resampler.working_samples();
+        expect_count("QRS working count", self.n, n)?;
+        expect_count("QRS wavelet position", self.wt.position(), n)?;
+        expect_at_most("QRS candidate start", self.candidate_start, n)?;
+        if let Some((m, ..)) = self.candidate {
+            expect_at_most("QRS candidate", m, n)?;
+        }
+        if let Some((m, ..)) = self.pending {
+            expect_at_most("waiting QRS", m, n)?;
+        }
+        for (m, _) in &self.fmax {
+            expect_at_most("feature maximum", *m, n)?;
+        }
+        Ok(())
     }
 
     fn work(&mut self, v: f64) -> Option<Qrs> {

@@ -3,7 +3,7 @@
 //! the later one arrives.
 
 use crate::qrs::WORKING_RATE;
-use crate::state::Persist;
+use crate::state::{Persist, expect_count};
 use armc_fmi2::{StateError, StateReader, StateWriter};
 
 /// The resampler's state.
@@ -81,6 +81,36 @@ impl Resampler {
     /// Working samples made so far.
     pub fn working_samples(&self) -> u64 {
         self.next_work
+    }
+
+    /// The working samples made once `inputs` input samples have been pushed:
+    /// the least m with m / WORKING_RATE > (inputs − 1) / fs (the condition of
+    /// [`Resampler::push`]), found in a few steps from its estimate.
+    fn working_after(&self, inputs: u64) -> u64 {
+        if inputs == 0 {
+            return 0;
+        }
+        let t_in = (inputs - 1) as f64 / self.fs + 1e-12;
+        let mut m = (t_in * WORKING_RATE).floor().max(0.0) as u64;
+        while m > 0 && (m - 1) as f64 / WORKING_RATE > t_in {
+            m -= 1;
+        }
+        while m as f64 / WORKING_RATE <= t_in {
+            m += 1;
+        }
+        m
+    }
+
+    /// Checks a restored resampler against the `inputs` samples the detector
+    /// has taken: its input count must be that, and its working count what
+    /// that many inputs make.
+    pub fn check_counts(&self, inputs: u64) -> Result<(), StateError> {
+        expect_count("resampler input count", self.input_n, inputs)?;
+        expect_count(
+            "resampler working count",
+            self.next_work,
+            self.working_after(inputs),
+        )
     }
 }
 

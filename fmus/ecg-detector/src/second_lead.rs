@@ -46,6 +46,12 @@ pub struct SecondLead {
 }
 
 impl SecondLead {
+    /// Checks a restored second lead's counts against the `inputs` samples
+    /// taken (see [`QrsDetector::check_counts`]).
+    pub fn check_counts(&self, inputs: u64) -> Result<(), StateError> {
+        self.qrs.check_counts(inputs)
+    }
+
     /// A second lead sampled at `fs` Hz with the first's QRS settings.
     pub fn new(fs: f64, s: Settings) -> SecondLead {
         SecondLead {
@@ -130,6 +136,7 @@ impl Persist for SecondLead {
     }
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        // Its QRS detector's counts are checked by the detector (`check_counts`).
         self.qrs.load(r)?;
         self.last = get_opt::<1>(r, "last reported beat")?.map(|[t]| t);
         self.rr_mean = r.f64("reported mean RR")?;

@@ -65,6 +65,31 @@ pub fn get_opt<const N: usize>(
     Ok(some.then_some(v))
 }
 
+/// Checks a counter read from a state against the value the rest of the
+/// state implies (a restored count drives the loops of the next step: one
+/// that disagrees would make them run for hours, or index past a window).
+pub fn expect_count(what: &str, read: u64, implied: u64) -> Result<(), StateError> {
+    if read == implied {
+        Ok(())
+    } else {
+        Err(StateError(format!(
+            "{what}: {read} in the state, where the rest of the state implies {implied}"
+        )))
+    }
+}
+
+/// Checks that a sample index read from a state is not in the future of the
+/// `n` samples made so far.
+pub fn expect_at_most(what: &str, index: u64, n: u64) -> Result<(), StateError> {
+    if index <= n {
+        Ok(())
+    } else {
+        Err(StateError(format!(
+            "{what}: sample {index} in the state, after the {n} samples made so far"
+        )))
+    }
+}
+
 /// A sample counter stored as a number in a tuple of [`put_opt`].
 pub fn count_of(x: f64, what: &str) -> Result<u64, StateError> {
     if x >= 0.0 && x.fract() == 0.0 && x < 2f64.powi(53) {

@@ -40,6 +40,11 @@ impl Default for Dyadic {
 }
 
 impl Dyadic {
+    /// The samples pushed so far (modulo the word size).
+    pub fn position(&self) -> u64 {
+        self.pos as u64
+    }
+
     /// A transform of a signal that was zero before its first sample.
     pub fn new() -> Dyadic {
         Dyadic {
@@ -85,6 +90,8 @@ impl Persist for Dyadic {
     }
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
+        // Its position is the count of samples pushed, checked by the
+        // detector that owns it (`position`).
         self.pos = r.u64("wavelet position")? as usize;
         for ring in self.history.iter_mut() {
             *ring = r.f64s_exact(ring.len(), "wavelet history")?;

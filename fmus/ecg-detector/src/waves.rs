@@ -27,7 +27,7 @@ use std::collections::VecDeque;
 
 use crate::qrs::{Qrs, QrsDetector, Settings, WORKING_RATE};
 use crate::resample::Resampler;
-use crate::state::{Persist, get_deque, get_opt, push_bounded, put_deque, put_opt};
+use crate::state::{Persist, expect_count, get_deque, get_opt, push_bounded, put_deque, put_opt};
 use crate::wavelet::Dyadic;
 use armc_fmi2::{StateError, StateReader, StateWriter};
 
@@ -311,6 +311,26 @@ impl WaveDetector {
     /// The QRS detector's noise ratio ([`QrsDetector::noise_ratio`]).
     pub fn noise_ratio(&self) -> f64 {
         self.qrs.noise_ratio()
+    }
+
+    /// Checks a restored detector's counts against the `inputs` samples
+    /// taken (its QRS detector's too): the resampler's, the transform's
+    /// position, and the windows' start, which with their length makes the
+    /// working count.
+    pub fn check_counts(&self, inputs: u64) -> Result<(), StateError> {
+        self.qrs.check_counts(inputs)?;
+        self.resampler.check_counts(inputs)?;
+        let n = self.resampler.working_samples();
+        expect_count("wave wavelet position", self.wt.position(), n)?;
+        let len = self.w4.len() as u64;
+        if self.w2.len() as u64 != len || self.xs.len() as u64 != len {
+            return Err(StateError(format!(
+                "wave windows of {len}, {} and {} samples: they are one window",
+                self.w2.len(),
+                self.xs.len()
+            )));
+        }
+        expect_count("wave window start", self.w4_start, n.saturating_sub(len))
     }
 
     /// Pushes one input sample; returns what was decided at it.
