@@ -997,9 +997,22 @@ fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or("–".into(), |x| format!("{x:.digits$}"))
 }
 
-/// Writes `figures/<axis>.png` for a run: heart and end effector, error,
-/// torque, over the scored time, from a derived CSV.
-fn figures(results: &Path, dir: &Path, t0: f64) -> Result<Vec<PathBuf>, String> {
+/// The synthetic heart's seed of the runs: `heart.seed` of `--set`, else
+/// the system's (1).
+fn heart_seed(o: &Options) -> String {
+    o.sets
+        .iter()
+        .rev()
+        .find_map(|s| s.strip_prefix("heart.seed=").map(str::to_string))
+        .unwrap_or_else(|| "1".to_string())
+}
+
+/// Writes `figures/<axis>.png` for the run of `case`: heart and end
+/// effector, error, torque, over the first 2 s scored, from a derived CSV,
+/// each with its title, labels, legend and caption (and their description
+/// beside it, `figures/<axis>.json`).
+fn figures(results: &Path, dir: &Path, case: &str, o: &Options) -> Result<Vec<PathBuf>, String> {
+    let t0 = o.warmup;
     let (time, c) = plot::read_columns(results, &recorded(0)).map_err(err)?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut written = Vec::new();
@@ -1031,7 +1044,22 @@ fn figures(results: &Path, dir: &Path, t0: f64) -> Result<Vec<PathBuf>, String> 
         .iter()
         .map(|s| s.to_string())
         .collect();
-        plot::plot(&data, &vars, &png).map_err(err)?;
+        let fig = plot::Figure {
+            title: format!("{case}: axis {} ({a}), heart seed {}", i + 1, heart_seed(o)),
+            x_label: "time (s)".into(),
+            y_label: "position, error (mm); torque / 10 (N·mm)".into(),
+            legend: vec![
+                "heart (noise-free breathing + heartbeat, mm)".into(),
+                "end effector (mm)".into(),
+                "error: end effector − heart (mm)".into(),
+                "torque / 10 (N·mm)".into(),
+            ],
+            caption: format!(
+                "armc-experiments closed-loop; the first 2 s scored, after the {} s warm-up",
+                o.warmup
+            ),
+        };
+        plot::plot_figure(&data, &vars, None, &fig, &png).map_err(err)?;
         written.push(png);
     }
     Ok(written)
@@ -1106,6 +1134,11 @@ fn sweep(o: &Options, base: &SystemSpec) -> Result<(), String> {
         &o.out,
         o.jobs,
         "RHMPC-ECG closed loop: RMS error (mm) against p and T (Fig 5.1)",
+        &format!(
+            "cell: 3-D RMS error (mm) over the first 10 s after the {} s warm-up; heart seed {}",
+            o.warmup,
+            heart_seed(o)
+        ),
         &["effort_nmm"],
         "; the thesis chose p = 6, T = 50",
         |p, t| {
@@ -1253,7 +1286,8 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         let pngs = figures(
             &run.join(RESULTS.file_name()),
             &o.out.join("figures"),
-            o.warmup,
+            &cases[i].name,
+            o,
         )?;
         for p in pngs {
             println!("figure: {}", p.display());

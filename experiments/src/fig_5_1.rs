@@ -15,12 +15,15 @@ pub const LONGEST_HORIZON: usize = 90;
 /// Runs `run(p, T)` for every cell (`jobs` in parallel); it returns the RMS
 /// error (mm) followed by one value per `extra` column. Writes
 /// `out/sweep.csv` (`p,T,rms_mm,<extra>,error`) and `out/sweep.png` titled
-/// `title`, prints the best cell (with `note` after its error) and returns
-/// how many runs failed.
+/// `title` and captioned `caption` (with its description, `sweep.json`),
+/// prints the best cell (with `note` after its error) and returns how many
+/// runs failed.
+#[allow(clippy::too_many_arguments)]
 pub fn sweep(
     out: &Path,
     jobs: usize,
     title: &str,
+    caption: &str,
     extra: &[&str],
     note: &str,
     run: impl Fn(usize, usize) -> Result<Vec<f64>, String> + Sync,
@@ -65,7 +68,14 @@ pub fn sweep(
     let path = out.join("sweep.csv");
     std::fs::write(&path, csv).map_err(|e| format!("{}: {e}", path.display()))?;
     let png = out.join("sweep.png");
-    heatmap::draw(&png, title, &ps, &ts, &z)?;
+    let fig = heatmap::Figure {
+        title: title.to_string(),
+        x_label: "horizon T (samples ahead, 0.5 ms each)".into(),
+        y_label: "error correction order p of (4.2)".into(),
+        legend: vec![],
+        caption: caption.to_string(),
+    };
+    heatmap::draw(&png, &fig, &ps, &ts, &z)?;
     if let Some((rms, p, t)) = best {
         println!(
             "sweep: best p = {p}, T = {t} ({rms:.4} mm{note}); {} and {}",
@@ -87,7 +97,7 @@ mod tests {
     #[test]
     fn every_cell_of_fig_5_1_is_run_and_the_least_error_is_the_best() {
         let out = std::env::temp_dir().join(format!("armc-fig-5-1-{}", std::process::id()));
-        let failed = sweep(&out, 2, "test", &["effort"], "", |p, t| {
+        let failed = sweep(&out, 2, "test", "a bowl", &["effort"], "", |p, t| {
             if (p, t) == (9, 90) {
                 return Err("made to fail".into());
             }
@@ -105,6 +115,15 @@ mod tests {
                 .any(|r| r.starts_with("9,90,") && r.contains("made to fail"))
         );
         assert!(out.join("sweep.png").is_file());
+        // The figure's texts, as drawn, beside it.
+        let fig: heatmap::Figure =
+            serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap())
+                .unwrap();
+        assert_eq!(
+            (fig.title.as_str(), fig.caption.as_str()),
+            ("test", "a bowl")
+        );
+        assert!(fig.x_label.contains("horizon T") && fig.y_label.contains("order p"));
         let _ = std::fs::remove_dir_all(&out);
     }
 }

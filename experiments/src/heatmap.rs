@@ -5,6 +5,8 @@ use std::path::Path;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+pub use armc_master::plot::Figure;
+
 /// The axis value of a cell's centre.
 fn label(v: &SegmentValue<usize>, values: &[usize]) -> String {
     match v {
@@ -13,10 +15,12 @@ fn label(v: &SegmentValue<usize>, values: &[usize]) -> String {
     }
 }
 
-/// Draws `z[i][j]` (rows: `ys`, columns: `xs`) with each cell's value written in it.
+/// Draws `z[i][j]` (rows: `ys`, columns: `xs`) with each cell's value written
+/// in it, titled, labelled and captioned as `fig` says (its legend is empty:
+/// the cells carry their values), and writes `fig` beside it.
 pub fn draw(
     out: &Path,
-    title: &str,
+    fig: &Figure,
     ys: &[usize],
     xs: &[usize],
     z: &[Vec<f64>],
@@ -32,9 +36,8 @@ pub fn draw(
     let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let root = BitMapBackend::new(out, (900, 640)).into_drawing_area();
     let e = |e: &dyn std::fmt::Display| format!("{}: {e}", out.display());
-    root.fill(&WHITE).map_err(|x| e(&x))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
+    let area = fig.frame(&root).map_err(|x| e(&x))?;
+    let mut chart = ChartBuilder::on(&area)
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(55)
@@ -47,8 +50,8 @@ pub fn draw(
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_desc("horizon T (samples ahead)")
-        .y_desc("order p")
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
         .x_label_formatter(&|v| label(v, xs))
         .y_label_formatter(&|v| label(v, ys))
         .x_labels(xs.len() + 1)
@@ -90,7 +93,7 @@ pub fn draw(
         }
     }
     root.present().map_err(|x| e(&x))?;
-    Ok(())
+    fig.write_description(out)
 }
 
 #[cfg(test)]
@@ -101,7 +104,14 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let out = dir.join("h.png");
         let z = vec![vec![1.0, 2.0, f64::NAN], vec![0.5, 1.5, 2.5]];
-        super::draw(&out, "test", &[2, 3], &[10, 20, 30], &z).unwrap();
+        let fig = super::Figure {
+            title: "test".into(),
+            x_label: "horizon T (samples ahead)".into(),
+            y_label: "order p".into(),
+            legend: vec![],
+            caption: "a test grid".into(),
+        };
+        super::draw(&out, &fig, &[2, 3], &[10, 20, 30], &z).unwrap();
         let bytes = std::fs::read(&out).unwrap();
         assert_eq!(&bytes[1..4], b"PNG");
         std::fs::remove_dir_all(&dir).ok();

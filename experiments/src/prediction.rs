@@ -331,6 +331,10 @@ fn sweep(o: &Options, system: &SystemSpec, d: &DataSet) -> Result<(), String> {
         &o.out,
         o.jobs,
         "Constant-period estimator: RMS error (mm) against p and T (Fig 5.1)",
+        &format!(
+            "cell: 3-D RMS prediction error (mm) over m = 1..T, scored from {} s of {} s; heart seed {}",
+            o.warmup, o.stop_time, o.seed
+        ),
         &[],
         "",
         |p, t| {

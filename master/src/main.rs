@@ -134,9 +134,25 @@ enum Command {
         /// Columns to plot (comma-separated or repeated)
         #[arg(long, value_delimiter = ',', required = true)]
         vars: Vec<String>,
-        /// Output file, .png or .svg
+        /// Output file, .png or .svg; the figure's texts are written beside it
+        /// as .json
         #[arg(long)]
         out: PathBuf,
+        /// The column on the x axis
+        #[arg(long, default_value = "time")]
+        x: String,
+        /// The title (default: the columns against the x column)
+        #[arg(long)]
+        title: Option<String>,
+        /// The x axis label, with its unit (default: "time (s)", or the x column)
+        #[arg(long)]
+        x_label: Option<String>,
+        /// The y axis label, with its unit (default: the columns' names)
+        #[arg(long)]
+        y_label: Option<String>,
+        /// The caption below the chart (default: the results file)
+        #[arg(long)]
+        caption: Option<String>,
     },
 }
 
@@ -306,8 +322,24 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             print!("{}", armc_master::cli_reference::markdown(&Cli::command()));
             Ok(ExitCode::SUCCESS)
         }
-        Command::Plot { results, vars, out } => {
-            plot::plot(&results, &vars, &out)?;
+        Command::Plot {
+            results,
+            vars,
+            out,
+            x,
+            title,
+            x_label,
+            y_label,
+            caption,
+        } => {
+            let opts = plot::PlotOptions {
+                x: Some(x),
+                title,
+                x_label,
+                y_label,
+                caption,
+            };
+            plot::plot_with(&results, &vars, &opts, &out)?;
             println!("{}", out.display());
             Ok(ExitCode::SUCCESS)
         }

@@ -43,21 +43,31 @@ pub fn read_columns(
     path: &Path,
     vars: &[String],
 ) -> Result<(Vec<f64>, Vec<Vec<f64>>), MasterError> {
+    let mut names = vec!["time".to_string()];
+    names.extend(vars.iter().cloned());
+    let mut cols = read_named(path, &names)?;
+    let t = cols.remove(0);
+    Ok((t, cols))
+}
+
+/// The named columns of a results file (CSV, or Parquet where the name ends
+/// in `.parquet`), in the order named.
+pub fn read_named(path: &Path, names: &[String]) -> Result<Vec<Vec<f64>>, MasterError> {
     if path.extension().is_some_and(|e| e == "parquet") {
         let fail = |e: String| MasterError::system(format!("{}: {e}", path.display()));
-        let (names, columns) = crate::parquet_results::read_all(path).map_err(fail)?;
-        let take = |name: &str| {
-            let i = names.iter().position(|n| n == name).ok_or_else(|| {
-                fail(format!(
-                    "no column '{name}' (columns: {})",
-                    names.join(", ")
-                ))
-            })?;
-            Ok(columns[i].clone())
-        };
-        let t = take("time")?;
-        let ys = vars.iter().map(|v| take(v)).collect::<Result<_, _>>()?;
-        return Ok((t, ys));
+        let (header, columns) = crate::parquet_results::read_all(path).map_err(fail)?;
+        return names
+            .iter()
+            .map(|name| {
+                let i = header.iter().position(|n| n == name).ok_or_else(|| {
+                    fail(format!(
+                        "no column '{name}' (columns: {})",
+                        header.join(", ")
+                    ))
+                })?;
+                Ok(columns[i].clone())
+            })
+            .collect();
     }
     let text = std::fs::read_to_string(path)
         .map_err(|e| MasterError::system(format!("{}: {e}", path.display())))?;
@@ -72,39 +82,144 @@ pub fn read_columns(
             ))
         })
     };
-    let ti = index("time")?;
-    let cols: Vec<usize> = vars.iter().map(|v| index(v)).collect::<Result<_, _>>()?;
-    let (mut t, mut ys) = (Vec::new(), vec![Vec::new(); cols.len()]);
+    let cols: Vec<usize> = names.iter().map(|v| index(v)).collect::<Result<_, _>>()?;
+    let mut ys = vec![Vec::new(); cols.len()];
     for (n, line) in lines.enumerate() {
         let f: Vec<&str> = line.split(',').collect();
-        let num = |i: usize| {
-            f.get(i).and_then(|s| s.parse::<f64>().ok()).ok_or_else(|| {
-                MasterError::system(format!(
-                    "{}: line {}: column {} is not a number",
-                    path.display(),
-                    n + 2,
-                    header[i]
-                ))
-            })
-        };
-        t.push(num(ti)?);
-        for (y, c) in ys.iter_mut().zip(&cols) {
-            y.push(num(*c)?);
+        for (y, &i) in ys.iter_mut().zip(&cols) {
+            y.push(
+                f.get(i)
+                    .and_then(|s| s.parse::<f64>().ok())
+                    .ok_or_else(|| {
+                        MasterError::system(format!(
+                            "{}: line {}: column {} is not a number",
+                            path.display(),
+                            n + 2,
+                            header[i]
+                        ))
+                    })?,
+            );
         }
     }
-    Ok((t, ys))
+    Ok(ys)
+}
+
+/// What a figure shows, in words. It is drawn into the figure (title above,
+/// axis labels, legend, caption below) and written beside it as
+/// `<figure>.json` ([`Figure::write_description`]), so that readers and
+/// tests find the texts without reading pixels.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Figure {
+    /// The title: what is plotted, for which case and seed.
+    pub title: String,
+    /// The x axis label, with its unit.
+    pub x_label: String,
+    /// The y axis label, with its unit.
+    pub y_label: String,
+    /// One entry per line drawn (empty for a figure of one kind of mark).
+    pub legend: Vec<String>,
+    /// The caption: where the data come from.
+    pub caption: String,
+}
+
+impl Figure {
+    /// The description's path beside the figure `out`: `fig.png` → `fig.json`.
+    pub fn description_path(out: &Path) -> std::path::PathBuf {
+        out.with_extension("json")
+    }
+
+    /// Writes the description beside the figure `out`.
+    pub fn write_description(&self, out: &Path) -> Result<(), String> {
+        let path = Self::description_path(out);
+        let json = serde_json::to_string_pretty(self).map_err(|e| e.to_string())?;
+        std::fs::write(&path, json + "\n").map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    /// Draws the title and the caption on `root` and returns the area
+    /// between them, for the chart.
+    pub fn frame<'a, DB: DrawingBackend + 'a>(
+        &self,
+        root: &DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<DrawingArea<DB, plotters::coord::Shift>, String>
+    where
+        DB::ErrorType: 'static,
+    {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (_, h) = root.dim_in_pixel();
+        let (upper, lower) = root.split_vertically(h.saturating_sub(28));
+        if !self.caption.is_empty() {
+            lower
+                .draw(&Text::new(
+                    self.caption.as_str(),
+                    (15, 6),
+                    ("sans-serif", 13).into_font().color(&BLACK.mix(0.75)),
+                ))
+                .map_err(|e| e.to_string())?;
+        }
+        let area = upper
+            .titled(self.title.as_str(), ("sans-serif", 20))
+            .map_err(|e| e.to_string())?;
+        Ok(area)
+    }
+}
+
+/// What `armc plot` draws, beyond the columns: the x column and the texts.
+#[derive(Clone, Debug, Default)]
+pub struct PlotOptions {
+    /// The column on the x axis (default `time`).
+    pub x: Option<String>,
+    /// The title (default: the columns and the results file).
+    pub title: Option<String>,
+    /// The x axis label (default `time (s)`, or the x column's name).
+    pub x_label: Option<String>,
+    /// The y axis label (default: the columns' names).
+    pub y_label: Option<String>,
+    /// The caption (default: the results file).
+    pub caption: Option<String>,
+}
+
+impl PlotOptions {
+    /// The figure these options describe for `vars` of `results`.
+    pub fn figure(&self, results: &Path, vars: &[String]) -> Figure {
+        let x = self.x.clone().unwrap_or_else(|| "time".to_string());
+        Figure {
+            title: self.title.clone().unwrap_or_else(|| {
+                format!(
+                    "{} against {x}",
+                    if vars.len() == 1 {
+                        vars[0].clone()
+                    } else {
+                        vars.join(", ")
+                    }
+                )
+            }),
+            x_label: self.x_label.clone().unwrap_or_else(|| {
+                if x == "time" {
+                    "time (s)".to_string()
+                } else {
+                    x.clone()
+                }
+            }),
+            y_label: self.y_label.clone().unwrap_or_else(|| vars.join(", ")),
+            legend: vars.to_vec(),
+            caption: self
+                .caption
+                .clone()
+                .unwrap_or_else(|| format!("from {}", results.display())),
+        }
+    }
 }
 
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     t: &[f64],
     ys: &[Vec<f64>],
-    vars: &[String],
+    fig: &Figure,
 ) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let area = fig.frame(&root)?;
     let (t0, t1) = (
         t.first().copied().unwrap_or(0.0),
         t.last().copied().unwrap_or(1.0),
@@ -118,7 +233,7 @@ where
         (lo, hi) = (-1.0, 1.0);
     }
     let pad = if hi > lo { 0.05 * (hi - lo) } else { 1.0 };
-    let mut chart = ChartBuilder::on(&root)
+    let mut chart = ChartBuilder::on(&area)
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(70)
@@ -126,11 +241,12 @@ where
         .map_err(|e| e.to_string())?;
     chart
         .configure_mesh()
-        .x_desc("time (s)")
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| e.to_string())?;
-    for (k, (y, name)) in ys.iter().zip(vars).enumerate() {
+    for (k, (y, name)) in ys.iter().zip(&fig.legend).enumerate() {
         let color = Palette99::pick(k).to_rgba();
         chart
             .draw_series(LineSeries::new(
@@ -153,12 +269,49 @@ where
     root.present().map_err(|e| e.to_string())
 }
 
-/// Plots `vars` of `results` over time into `out` (`.png` or `.svg`).
-pub fn plot(results: &Path, vars: &[String], out: &Path) -> Result<(), MasterError> {
+/// Plots `vars` of `results` over time into `out` (`.png` or `.svg`), with
+/// the default texts of [`PlotOptions`].
+pub fn plot(results: &Path, vars: &[String], out: &Path) -> Result<Figure, MasterError> {
+    plot_with(results, vars, &PlotOptions::default(), out)
+}
+
+/// Plots `vars` of `results` against `opts.x` (default time) into `out`
+/// (`.png` or `.svg`) with the texts of `opts`, writes the figure's
+/// description beside it ([`Figure`]) and returns it.
+pub fn plot_with(
+    results: &Path,
+    vars: &[String],
+    opts: &PlotOptions,
+    out: &Path,
+) -> Result<Figure, MasterError> {
     if vars.is_empty() {
         return Err(MasterError::system("--vars names no column"));
     }
-    let (t, ys) = read_columns(results, vars)?;
+    let fig = opts.figure(results, vars);
+    plot_figure(results, vars, opts.x.as_deref(), &fig, out)?;
+    Ok(fig)
+}
+
+/// Plots `vars` of `results` against the column `x` (default time) into
+/// `out` (`.png` or `.svg`) as `fig` describes (its legend names the lines),
+/// and writes the description beside it.
+pub fn plot_figure(
+    results: &Path,
+    vars: &[String],
+    x: Option<&str>,
+    fig: &Figure,
+    out: &Path,
+) -> Result<(), MasterError> {
+    let (t, ys) = match x {
+        None | Some("time") => read_columns(results, vars)?,
+        Some(x) => {
+            let mut cols = vec![x.to_string()];
+            cols.extend(vars.iter().cloned());
+            let mut ys = read_named(results, &cols)?;
+            let t = ys.remove(0);
+            (t, ys)
+        }
+    };
     register_font()?;
     let size = (1000, 600);
     let r = match out.extension().and_then(|e| e.to_str()) {
@@ -166,14 +319,9 @@ pub fn plot(results: &Path, vars: &[String], out: &Path) -> Result<(), MasterErr
             BitMapBackend::new(out, size).into_drawing_area(),
             &t,
             &ys,
-            vars,
+            fig,
         ),
-        Some("svg") => draw(
-            SVGBackend::new(out, size).into_drawing_area(),
-            &t,
-            &ys,
-            vars,
-        ),
+        Some("svg") => draw(SVGBackend::new(out, size).into_drawing_area(), &t, &ys, fig),
         _ => {
             return Err(MasterError::system(format!(
                 "{}: the output must end in .png or .svg",
@@ -181,5 +329,6 @@ pub fn plot(results: &Path, vars: &[String], out: &Path) -> Result<(), MasterErr
             )));
         }
     };
-    r.map_err(|e| MasterError::system(format!("{}: {e}", out.display())))
+    r.and_then(|()| fig.write_description(out))
+        .map_err(|e| MasterError::system(format!("{}: {e}", out.display())))
 }

@@ -152,15 +152,24 @@ def write(study, params, a, out):
             w.writerow([t.number, *(t.params.get(n, "") for n in names),
                         "" if t.value is None else repr(t.value), t.state.name, t.user_attrs.get("error", "")])
     # The objective against the trial number, and the best so far, by armc plot.
-    best, rows = None, ["time,objective,best so far"]
+    best, rows = None, ["trial,objective,best so far"]
     for t in done:
         v = t.value
         best = v if best is None else (max(best, v) if a.maximize else min(best, v))
         rows.append(f"{t.number},{v!r},{best!r}")
     (out / "trials_plot.csv").write_text("\n".join(rows) + "\n")
     if done:
-        subprocess.run(["armc", "plot", str(out / "trials_plot.csv"), "--vars", "objective,best so far",
-                        "--out", str(out / "objective.png")], check=False, capture_output=True)
+        goal = "maximised" if a.maximize else "minimised"
+        objective = a.objective if len(a.objective) <= 60 else a.objective[:57] + "..."
+        drawn = subprocess.run(["armc", "plot", str(out / "trials_plot.csv"), "--vars", "objective,best so far",
+                        "--x", "trial", "--x-label", "trial number",
+                        "--y-label", f"objective: {objective}",
+                        "--title", f"Optuna tuning of {Path(a.system).name}: the objective against the trial number",
+                        "--caption", f"{len(done)} trials, {a.sampler} sampler, seed {a.seed}, {goal}; "
+                                     f"study {out / 'study.db'}",
+                        "--out", str(out / "objective.png")], check=False, capture_output=True, text=True)
+        if drawn.returncode != 0:
+            print(f"armc_dask: objective.png not drawn: {drawn.stderr.strip()}", file=sys.stderr)
         feasible = [t for t in done if all(c <= 0 for c in t.user_attrs.get("constraints", []))]
         if feasible:
             b = (max if a.maximize else min)(feasible, key=lambda t: t.value)
