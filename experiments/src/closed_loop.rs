@@ -997,6 +997,211 @@ fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or("–".into(), |x| format!("{x:.digits$}"))
 }
 
+/// A case's own figures in `out/figures/` (its run directory), the kinds of
+/// the thesis's chapter 5: end effector against heart per axis with the
+/// error and torque (Figs 5.3-5.5), the 3-D error over the first 10 s
+/// scored, and the histogram of that error. The CSVs they are drawn from are
+/// not kept (`--keep` keeps the run's results).
+fn case_figures(out: &Path, case: &Case, o: &Options) -> Result<Vec<PathBuf>, String> {
+    let results = out.join(RESULTS.file_name());
+    let dir = out.join("figures");
+    let mut written = figures(&results, &dir, &case.name, o)?;
+    for i in 1..=3 {
+        let _ = std::fs::remove_file(dir.join(format!("axis{i}.csv")));
+    }
+    let (time, c) = plot::read_columns(&results, &recorded(case.system)).map_err(err)?;
+    let (t0, t1) = (o.warmup, o.warmup + 10.0);
+    let mut csv = String::from("time,truth (mm),measured (mm)\n");
+    let mut errors = Vec::new();
+    for (k, &t) in time.iter().enumerate() {
+        if t < t0 || t > t1 + 1e-9 {
+            continue;
+        }
+        let (mut e, mut d) = (0.0, 0.0);
+        for i in 0..3 {
+            let heart = c[4 * i][k] + c[4 * i + 1][k];
+            e += (c[4 * i + 2][k] - heart).powi(2);
+            d += (c[4 * i + 2][k] - c[MEASURED + i][k]).powi(2);
+        }
+        errors.push(e.sqrt());
+        let _ = writeln!(csv, "{t},{},{}", e.sqrt(), d.sqrt());
+    }
+    let data = dir.join("error-3d.csv");
+    std::fs::write(&data, csv).map_err(|e| format!("{}: {e}", data.display()))?;
+    let seed = heart_seed(o);
+    let png = dir.join("error-3d.png");
+    let fig = plot::Figure {
+        title: format!("{}: 3-D end-effector error, heart seed {seed}", case.name),
+        x_label: "time (s)".into(),
+        y_label: "3-D error (mm)".into(),
+        legend: vec![
+            "against the noise-free heart (truth, mm)".into(),
+            "against the measured position the loop was given (mm)".into(),
+        ],
+        caption: format!(
+            "armc-experiments closed-loop; the first 10 s scored, after the {} s warm-up",
+            o.warmup
+        ),
+    };
+    let vars = ["truth (mm)".to_string(), "measured (mm)".to_string()];
+    plot::plot_figure(&data, &vars, None, &fig, &png).map_err(err)?;
+    let _ = std::fs::remove_file(&data);
+    written.push(png);
+    let png = dir.join("error-histogram.png");
+    let fig = plot::Figure {
+        title: format!(
+            "{}: histogram of the 3-D error against the truth, heart seed {seed}",
+            case.name
+        ),
+        x_label: "3-D error against the noise-free heart (mm)".into(),
+        y_label: "fraction of the 0.5 ms samples".into(),
+        legend: vec![],
+        caption: format!(
+            "{} samples of the first 10 s scored, after the {} s warm-up; 40 bins",
+            errors.len(),
+            o.warmup
+        ),
+    };
+    crate::charts::histogram(&png, &fig, &errors, 40)?;
+    written.push(png);
+    Ok(written)
+}
+
+/// For each table of the thesis's simulations, a chart per figure kind (RMS
+/// and maximum over 10 s and, in a full run, 56 s): ours against the truth
+/// and against the measured data beside the thesis's figure, one group of
+/// bars per case that has the thesis's figure. Written into `OUT/charts/`.
+fn comparison_charts(
+    cases: &[Case],
+    scores: &[Result<Scored, String>],
+    o: &Options,
+) -> Result<Vec<PathBuf>, String> {
+    let dir = o.out.join("charts");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    type Pick = fn(&Thesis) -> Option<f64>;
+    type Ours = fn(&Metrics) -> (f64, f64);
+    let kinds: [(&str, &str, bool, Pick, Ours); 4] = [
+        (
+            "rms-10s",
+            "3-D RMS error, first 10 s (mm)",
+            false,
+            |t| t.rms10,
+            |m| (m.rms, m.measured_rms),
+        ),
+        (
+            "max-10s",
+            "3-D maximum error, first 10 s (mm)",
+            false,
+            |t| t.max10,
+            |m| (m.max, m.measured_max),
+        ),
+        (
+            "rms-56s",
+            "3-D RMS error, 56 s (mm)",
+            true,
+            |t| t.rms56,
+            |m| (m.rms, m.measured_rms),
+        ),
+        (
+            "max-56s",
+            "3-D maximum error, 56 s (mm)",
+            true,
+            |t| t.max56,
+            |m| (m.max, m.measured_max),
+        ),
+    ];
+    let mut written = Vec::new();
+    for table in ["5.2", "5.3", "5.4", "A.1"] {
+        for (file, label, long, thesis, ours) in kinds {
+            let (mut groups, mut values) = (Vec::new(), Vec::new());
+            for (c, s) in cases.iter().zip(scores) {
+                let (Some(th), Ok(s)) = (thesis(&c.thesis), s) else {
+                    continue;
+                };
+                if c.table != table {
+                    continue;
+                }
+                let m = if long { s.all } else { Some(s.ten) };
+                let Some(m) = m else { continue };
+                let (truth, measured) = ours(&m);
+                groups.push(c.name.clone());
+                values.push(vec![Some(truth), Some(measured), Some(th)]);
+            }
+            if groups.is_empty() {
+                continue;
+            }
+            let png = dir.join(format!("table-{table}-{file}.png"));
+            let fig = plot::Figure {
+                title: format!(
+                    "Table {table}: {label}, ours beside the thesis's simulation, heart seed {}",
+                    heart_seed(o)
+                ),
+                x_label: label.into(),
+                y_label: "case".into(),
+                legend: vec![
+                    "ours, against the noise-free heart".into(),
+                    "ours, against the measured data (the thesis's scoring)".into(),
+                    format!("thesis, Table {table} (simulation)"),
+                ],
+                caption: "armc-experiments closed-loop; the thesis's figures as printed".into(),
+            };
+            crate::charts::grouped_bars(&png, &fig, &groups, &values)?;
+            written.push(png);
+        }
+    }
+    Ok(written)
+}
+
+/// `OUT/index.html`: the tables, the comparison charts, and each case's
+/// figures with its system.
+fn report_page(
+    cases: &[Case],
+    scores: &[Result<Scored, String>],
+    systems: &[PathBuf],
+    charts: &[PathBuf],
+    tables_md: &str,
+    o: &Options,
+) -> Result<PathBuf, String> {
+    use crate::report::{Section, figure_title, relative};
+    let base = &o.out;
+    let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    let base_abs = abs(base);
+    let rel = |p: &Path| relative(&abs(p), &base_abs);
+    let mut sections = vec![Section {
+        title: "Beside the thesis: one chart per table and figure".into(),
+        system: None,
+        figures: charts.iter().map(|p| (rel(p), figure_title(p))).collect(),
+    }];
+    for (i, (c, s)) in cases.iter().zip(scores).enumerate() {
+        let dir = base.join(format!("case-{i:02}")).join("figures");
+        let mut figs: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .map(|d| {
+                d.filter_map(|e| e.ok().map(|e| e.path()))
+                    .filter(|p| p.extension().is_some_and(|x| x == "png"))
+                    .collect()
+            })
+            .unwrap_or_default();
+        figs.sort();
+        let title = match s {
+            Ok(s) => format!("{} ({:.3} mm RMS over 10 s)", c.name, s.ten.rms),
+            Err(e) => format!("{}: failed: {e}", c.name),
+        };
+        sections.push(Section {
+            title,
+            system: systems.get(i).map(|p| rel(p)),
+            figures: figs.iter().map(|p| (rel(p), figure_title(p))).collect(),
+        });
+    }
+    let command: Vec<String> = std::env::args().collect();
+    let html = crate::report::index_html(
+        "armc-experiments closed-loop",
+        &command.join(" "),
+        tables_md,
+        &sections,
+    );
+    crate::report::write_index(base, &html)
+}
+
 /// The synthetic heart's seed of the runs: `heart.seed` of `--set`, else
 /// the system's (1).
 fn heart_seed(o: &Options) -> String {
@@ -1245,6 +1450,7 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         }
         return Ok(());
     }
+    let case_systems_paths = case_systems.clone();
     let case_systems: Vec<SystemSpec> = case_systems
         .iter()
         .map(|p| armc_master::load(p).map_err(err))
@@ -1270,6 +1476,14 @@ pub fn experiments(o: &Options) -> Result<(), String> {
                 Err(e) => e.clone(),
             }
         );
+        // Each case of the thesis's kinds gets its figures; the runs that only
+        // explain a figure (bandwidth, without outliers) do not.
+        let r = r.and_then(|s| {
+            if !explanatory(&cases[i]) {
+                case_figures(&out, &cases[i], o)?;
+            }
+            Ok(s)
+        });
         if cases[i].name != FIGURE_CASE && !o.keep {
             let _ = std::fs::remove_file(out.join(RESULTS.file_name()));
         }
@@ -1294,6 +1508,9 @@ pub fn experiments(o: &Options) -> Result<(), String> {
         }
     }
     println!("tables: {}", path.display());
+    let charts = comparison_charts(&cases, &scores, o)?;
+    let index = report_page(&cases, &scores, &case_systems_paths, &charts, &tables, o)?;
+    println!("report: {}", index.display());
     let failed = scores.iter().filter(|s| s.is_err()).count();
     if failed > 0 {
         return Err(format!("{failed} of {total} runs failed (see tables.md)"));

@@ -6,6 +6,7 @@
 //! ([`prediction`]) and the closed-loop experiments ([`closed_loop`]).
 
 pub mod case_systems;
+pub mod charts;
 pub mod closed_loop;
 pub mod ecg_bench;
 pub mod fig_5_1;
@@ -14,6 +15,7 @@ pub mod heatmap;
 pub mod noise_stress;
 pub mod prediction;
 pub mod replay;
+pub mod report;
 
 use std::path::{Path, PathBuf};
 

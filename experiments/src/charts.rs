@@ -1,0 +1,172 @@
+//! Bar charts (plotters): a histogram of a sample, and groups of bars (ours
+//! beside the thesis's figures). Each is titled, labelled and captioned as its
+//! [`Figure`] says, and the figure's description is written beside it.
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+pub use armc_master::plot::Figure;
+
+fn fail(out: &Path) -> impl Fn(&dyn std::fmt::Display) -> String + '_ {
+    move |e| format!("{}: {e}", out.display())
+}
+
+/// The histogram of `values` in `bins` equal bins from 0 to their maximum,
+/// as a fraction of the samples per bin; `fig.legend` is empty (one kind of bar).
+pub fn histogram(out: &Path, fig: &Figure, values: &[f64], bins: usize) -> Result<(), String> {
+    armc_master::plot::register_font().map_err(|e| e.to_string())?;
+    let e = fail(out);
+    let hi = values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0_f64, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let width = hi / bins as f64;
+    let mut counts = vec![0usize; bins];
+    for v in values.iter().filter(|v| v.is_finite()) {
+        counts[((v / width) as usize).min(bins - 1)] += 1;
+    }
+    let n = values.len().max(1) as f64;
+    let top = counts.iter().copied().max().unwrap_or(0) as f64 / n;
+    let root = BitMapBackend::new(out, (900, 520)).into_drawing_area();
+    let area = fig.frame(&root).map_err(|x| e(&x))?;
+    let mut chart = ChartBuilder::on(&area)
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..hi, 0.0..(top * 1.1).max(f64::MIN_POSITIVE))
+        .map_err(|x| e(&x))?;
+    chart
+        .configure_mesh()
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(|x| e(&x))?;
+    chart
+        .draw_series(counts.iter().enumerate().map(|(i, &c)| {
+            let x0 = i as f64 * width;
+            Rectangle::new(
+                [(x0, 0.0), (x0 + width, c as f64 / n)],
+                RGBColor(60, 110, 180).filled(),
+            )
+        }))
+        .map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    fig.write_description(out)
+}
+
+/// Groups of bars: one group per `groups` label, one bar per `fig.legend`
+/// entry, `values[g][b]` tall (`None`: no bar, the figure is unknown).
+pub fn grouped_bars(
+    out: &Path,
+    fig: &Figure,
+    groups: &[String],
+    values: &[Vec<Option<f64>>],
+) -> Result<(), String> {
+    armc_master::plot::register_font().map_err(|e| e.to_string())?;
+    let e = fail(out);
+    let bars = fig.legend.len().max(1);
+    let top = values
+        .iter()
+        .flatten()
+        .flatten()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0_f64, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let height = 420 + 26 * groups.len() as u32;
+    let root = BitMapBackend::new(out, (1100, height)).into_drawing_area();
+    let area = fig.frame(&root).map_err(|x| e(&x))?;
+    let mut chart = ChartBuilder::on(&area)
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(420)
+        // Room on the right for the legend.
+        .build_cartesian_2d(0.0..top * 1.6, 0.0..groups.len() as f64)
+        .map_err(|x| e(&x))?;
+    chart
+        .configure_mesh()
+        .disable_y_mesh()
+        .y_labels(groups.len() * 2 + 1)
+        .y_label_formatter(&|y| {
+            let i = y.floor() as usize;
+            if (y - i as f64 - 0.5).abs() < 1e-9 {
+                groups
+                    .get(groups.len() - 1 - i)
+                    .cloned()
+                    .unwrap_or_default()
+            } else {
+                String::new()
+            }
+        })
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(|x| e(&x))?;
+    let h = 0.8 / bars as f64;
+    for (b, name) in fig.legend.iter().enumerate() {
+        let color = Palette99::pick(b).to_rgba();
+        chart
+            .draw_series(values.iter().enumerate().filter_map(|(g, row)| {
+                let v = row.get(b).copied().flatten()?;
+                let y0 = (groups.len() - 1 - g) as f64 + 0.1 + b as f64 * h;
+                Some(Rectangle::new([(0.0, y0), (v, y0 + h)], color.filled()))
+            }))
+            .map_err(|x| e(&x))?
+            .label(name.as_str())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font(("sans-serif", 14))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    fig.write_description(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fig(legend: &[&str]) -> Figure {
+        Figure {
+            title: "t".into(),
+            x_label: "x (mm)".into(),
+            y_label: "y".into(),
+            legend: legend.iter().map(|s| s.to_string()).collect(),
+            caption: "c".into(),
+        }
+    }
+
+    /// Both draw a PNG and write their description beside it, also with a
+    /// missing bar and values at the edge of the last bin.
+    #[test]
+    fn draws_with_missing_values_and_edges() {
+        let dir = std::env::temp_dir().join(format!("armc-charts-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let h = dir.join("h.png");
+        histogram(&h, &fig(&[]), &[0.0, 0.5, 1.0, 1.0, f64::NAN], 4).unwrap();
+        let b = dir.join("b.png");
+        let values = vec![vec![Some(1.0), None], vec![Some(0.5), Some(2.0)]];
+        grouped_bars(
+            &b,
+            &fig(&["ours", "thesis"]),
+            &["a".into(), "b".into()],
+            &values,
+        )
+        .unwrap();
+        for p in [&h, &b] {
+            assert_eq!(&std::fs::read(p).unwrap()[1..4], b"PNG");
+            assert!(Figure::description_path(p).is_file());
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
