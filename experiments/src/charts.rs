@@ -7,6 +7,7 @@ use std::path::Path;
 use plotters::prelude::*;
 
 pub use armc_master::plot::Figure;
+use armc_master::plot::{draw_legend, draw_mesh};
 
 fn fail(out: &Path) -> impl Fn(&dyn std::fmt::Display) -> String + '_ {
     move |e| format!("{}: {e}", out.display())
@@ -38,13 +39,7 @@ pub fn histogram(out: &Path, fig: &Figure, values: &[f64], bins: usize) -> Resul
         .y_label_area_size(70)
         .build_cartesian_2d(0.0..hi, 0.0..(top * 1.1).max(f64::MIN_POSITIVE))
         .map_err(|x| e(&x))?;
-    chart
-        .configure_mesh()
-        .x_desc(fig.x_label.as_str())
-        .y_desc(fig.y_label.as_str())
-        .label_style(("sans-serif", 14))
-        .draw()
-        .map_err(|x| e(&x))?;
+    draw_mesh(&mut chart, fig).map_err(|x| e(&x))?;
     chart
         .draw_series(counts.iter().enumerate().map(|(i, &c)| {
             let x0 = i as f64 * width;
@@ -120,14 +115,66 @@ pub fn grouped_bars(
             .label(name.as_str())
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled()));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font(("sans-serif", 14))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight).map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    fig.write_description(out)
+}
+
+/// A signal (`fig.legend[0]`) with sets of marks on it (`fig.legend[1..]`:
+/// circles, then crosses), e.g. an ECG with the reference beats and the
+/// detections.
+pub fn signal_with_marks(
+    out: &Path,
+    fig: &Figure,
+    line: &[(f64, f64)],
+    marks: &[Vec<(f64, f64)>],
+) -> Result<(), String> {
+    armc_master::plot::register_font().map_err(|e| e.to_string())?;
+    let e = fail(out);
+    let (x0, x1) = (
+        line.first().map_or(0.0, |p| p.0),
+        line.last().map_or(1.0, |p| p.0),
+    );
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (_, y) in line.iter().filter(|p| p.1.is_finite()) {
+        lo = lo.min(*y);
+        hi = hi.max(*y);
+    }
+    if !lo.is_finite() || hi <= lo {
+        (lo, hi) = (-1.0, 1.0);
+    }
+    let pad = 0.1 * (hi - lo);
+    let root = BitMapBackend::new(out, (1100, 480)).into_drawing_area();
+    let area = fig.frame(&root).map_err(|x| e(&x))?;
+    let mut chart = ChartBuilder::on(&area)
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1.max(x0 + f64::EPSILON), (lo - pad)..(hi + 4.0 * pad))
         .map_err(|x| e(&x))?;
+    draw_mesh(&mut chart, fig).map_err(|x| e(&x))?;
+    let name = |i: usize| fig.legend.get(i).cloned().unwrap_or_default();
+    let grey = RGBColor(90, 90, 90);
+    chart
+        .draw_series(LineSeries::new(line.iter().copied(), grey.stroke_width(1)))
+        .map_err(|x| e(&x))?
+        .label(name(0))
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2)));
+    for (k, m) in marks.iter().enumerate() {
+        let color = Palette99::pick(k).to_rgba();
+        let series = chart.draw_series(m.iter().map(|&(x, y)| -> DynElement<_, _> {
+            if k == 0 {
+                Circle::new((x, y), 7, color.stroke_width(2)).into_dyn()
+            } else {
+                Cross::new((x, y + pad), 6, color.stroke_width(2)).into_dyn()
+            }
+        }));
+        series
+            .map_err(|x| e(&x))?
+            .label(name(k + 1))
+            .legend(move |(x, y)| Circle::new((x + 10, y), 5, color.filled()));
+    }
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight).map_err(|x| e(&x))?;
     root.present().map_err(|x| e(&x))?;
     fig.write_description(out)
 }

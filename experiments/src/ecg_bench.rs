@@ -107,7 +107,8 @@ impl BenchOptions {
             .unwrap_or_else(|| if self.waves { "ii" } else { "0" }.to_owned())
     }
 
-    fn annotator(&self) -> String {
+    /// The annotation file's extension: as given, or `atr` (the channel with `waves`).
+    pub fn annotator(&self) -> String {
         self.annotator.clone().unwrap_or_else(|| {
             if self.waves {
                 self.channel()

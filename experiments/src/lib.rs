@@ -9,6 +9,7 @@ pub mod case_systems;
 pub mod charts;
 pub mod closed_loop;
 pub mod ecg_bench;
+pub mod ecg_report;
 pub mod fig_5_1;
 pub mod folds;
 pub mod heatmap;

@@ -147,6 +147,10 @@ fn ecg_bench(a: EcgBenchArgs) -> Result<(), String> {
     let report = ecg_bench::bench(&spec, &o).map_err(|e| e.to_string())?;
     print!("{}", ecg_bench::tables(&report, a.waves));
     println!("{}", a.out.join("score.json").display());
+    let command: Vec<String> = std::env::args().collect();
+    let page = armc_experiments::ecg_report::write(&o, &report, &command.join(" "))
+        .map_err(|e| e.to_string())?;
+    println!("report: {}", page.display());
     Ok(())
 }
 

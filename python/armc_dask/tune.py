@@ -176,4 +176,8 @@ def write(study, params, a, out):
             (out / "best.json").write_text(json.dumps({"trial": b.number, "params": b.params,
                                                        a.objective: b.value}, indent=1) + "\n")
             print(json.dumps({"best": b.params, a.objective: b.value}))
+        from . import report
+        page = report.write(out, study, a.objective, names, done, b if feasible else None,
+                            " ".join(["python -m armc_dask", *sys.argv[1:]]))
+        print(f"report: {page}")
     print(out / "trials.csv")

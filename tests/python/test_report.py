@@ -1,5 +1,9 @@
-"""The HTML report of a closed-loop run (issue 41, items 2-4), opened in a
-real browser: headless Chromium (Debian's, installed by build-scripts/setup).
+"""The HTML reports (issue 41, items 2-4), opened in a real browser: headless
+Chromium (Debian's, installed by build-scripts/setup). Three kinds: a
+closed-loop run's, an ecg-bench run's (the tables and the worst records'
+ECG with the reference beats and the detections), and a tuning's (the
+objective against the trial number, the best trial, the parameter
+importances, every trial).
 
 `armc-experiments closed-loop --quick` writes OUT/index.html with the
 tables, one comparison chart per table and figure kind (ours beside the
@@ -18,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, TARGET
+from conftest import ROOT, TARGET, DATA
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 SHOTS = ROOT / "out" / "test-screenshots"
@@ -91,8 +95,9 @@ def closed_loop_report(tmp_path_factory):
     return out
 
 
-def test_the_report_is_self_contained(closed_loop_report):
-    page = closed_loop_report / "index.html"
+def self_contained(page):
+    """The URLs `page` loads and links, each checked to be a file beside it
+    inside its directory; the page runs no scripts."""
     refs = Refs()
     refs.feed(page.read_text())
     assert refs.scripts == 0, "the report runs no scripts"
@@ -100,7 +105,13 @@ def test_the_report_is_self_contained(closed_loop_report):
         assert not re.match(r"^[a-z]+:", url), f"{url}: the report loads nothing from elsewhere"
         target = (page.parent / url).resolve()
         assert target.is_file(), f"{url} does not exist beside the report"
-        assert closed_loop_report.resolve() in target.parents, f"{url} is outside the run's directory"
+        assert page.parent.resolve() in target.parents, f"{url} is outside the run's directory"
+    return refs
+
+
+def test_the_report_is_self_contained(closed_loop_report):
+    page = closed_loop_report / "index.html"
+    refs = self_contained(page)
     # The tables, a chart per table beside the thesis, each case's figures and system.
     text = page.read_text()
     assert "<table>" in text and "RHMPC, ECG period (4.4)" in text
@@ -126,3 +137,56 @@ def test_a_missing_image_is_caught(closed_loop_report, tmp_path):
     _, broken, console = open_page(copy / "index.html", "closed-loop-index-broken.png")
     assert broken == ["charts/table-5.4-rms-10s.png"], broken
     assert any("did not load" in c for c in console), console
+
+
+@pytest.fixture(scope="module")
+def ecg_report(tmp_path_factory):
+    if not (DATA / "mitdb-ds1").is_dir():
+        pytest.skip(f"SKIPPED: MIT-BIH DS1 is not in {DATA}")
+    out = tmp_path_factory.mktemp("ecg")
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "ecg-bench", "--db",
+                          str(DATA / "mitdb-ds1"), "--records", "119", "208", "--out", str(out)],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return out
+
+
+def test_the_ecg_bench_report_shows_the_worst_records(ecg_report):
+    page = ecg_report / "index.html"
+    refs = self_contained(page)
+    # 208 has false and missed beats (its PVCs): drawn, with the reference
+    # beats and the detections named in the figure's legend.
+    assert "figures/208.png" in refs.loads
+    d = __import__("json").loads((ecg_report / "figures" / "208.json").read_text())
+    assert d["legend"] == ["ECG (mV)", "reference beat (annotation)", "our detection (estimated R peak)"]
+    assert "record 208" in d["title"] and d["x_label"] == "time (s)"
+    images, broken, console = open_page(page, "ecg-bench-index.png")
+    assert images >= 1 and not broken and not console, (images, broken, console)
+
+
+@pytest.fixture(scope="module")
+def tune_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("tune")
+    env = {"PATH": f"{TARGET / 'release'}:{__import__('os').environ['PATH']}"}
+    res = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-m", "armc_dask", "tune",
+                          str(ROOT / "tests" / "systems" / "feedback.ssd"), "--param", "gain.k=-150:-50",
+                          "--param", "int.x0=0:1", "--objective", "int.x:rms", "--trials", "6",
+                          "--stop-time", "0.2", "--workers", "1", "--out", str(out / "t")],
+                         capture_output=True, text=True, env=env)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return out / "t"
+
+
+def test_the_tuning_report_shows_objective_best_and_importances(tune_report):
+    page = tune_report / "index.html"
+    refs = self_contained(page)
+    assert refs.loads == ["objective.png"]
+    text = page.read_text()
+    for heading in ("The objective against the trial number", "The best trial",
+                    "Parameter importances", "Every trial"):
+        assert heading in text
+    # Optuna's fANOVA importances of the two parameters, summing to 1.
+    shares = [float(x) for x in re.findall(r"<td>(?:gain\.k|int\.x0)</td><td>([\d.]+)</td>", text)]
+    assert len(shares) == 2 and abs(sum(shares) - 1) < 2e-3, shares
+    images, broken, console = open_page(page, "tune-index.png")
+    assert images == 1 and not broken and not console, (images, broken, console)

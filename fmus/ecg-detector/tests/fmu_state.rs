@@ -14,6 +14,17 @@ fn instance(name: &str) -> Instance<EcgDetectorFmu> {
     Instance::standalone(name).unwrap()
 }
 
+/// An instance at 360 Hz with `leads` leads, initialised at t = 0.
+fn initialised(name: &str, leads: i32) -> Instance<EcgDetectorFmu> {
+    let mut a = instance(name);
+    a.setup_experiment(0.0, None).unwrap();
+    a.enter_initialization_mode().unwrap();
+    a.set_real(&[vr::SAMPLERATE.0], &[FS]).unwrap();
+    a.set_integer(&[vr::LEADS.0], &[leads]).unwrap();
+    a.exit_initialization_mode().unwrap();
+    a
+}
+
 /// The outputs after each step k0..k1, as bits.
 fn run(i: &mut Instance<EcgDetectorFmu>, x: &[f64], k0: usize, k1: usize) -> Vec<Vec<u64>> {
     let reals: Vec<u32> = [
@@ -47,11 +58,7 @@ fn run(i: &mut Instance<EcgDetectorFmu>, x: &[f64], k0: usize, k1: usize) -> Vec
 #[test]
 fn the_state_round_trips_bitwise() {
     let (x, _) = beat_train(FS, 20.0, 0.83);
-    let mut a = instance("a");
-    a.setup_experiment(0.0, None).unwrap();
-    a.enter_initialization_mode().unwrap();
-    a.set_real(&[vr::SAMPLERATE.0], &[FS]).unwrap();
-    a.exit_initialization_mode().unwrap();
+    let mut a = initialised("a", 1);
     run(&mut a, &x, 0, 3000);
     let s = a.get_fmu_state(None).unwrap();
     let bytes = a
@@ -161,12 +168,7 @@ fn a_state_whose_counts_disagree_is_refused_naming_the_count() {
 #[test]
 fn a_two_lead_state_round_trips_bitwise() {
     let (x, _) = beat_train(FS, 12.0, 0.83);
-    let mut a = instance("two");
-    a.setup_experiment(0.0, None).unwrap();
-    a.enter_initialization_mode().unwrap();
-    a.set_real(&[vr::SAMPLERATE.0], &[FS]).unwrap();
-    a.set_integer(&[vr::LEADS.0], &[2]).unwrap();
-    a.exit_initialization_mode().unwrap();
+    let mut a = initialised("two", 2);
     run(&mut a, &x, 0, 2000);
     let s = a.get_fmu_state(None).unwrap();
     let bytes = a
