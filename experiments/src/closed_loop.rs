@@ -1378,6 +1378,29 @@ fn sweep(o: &Options, base: &SystemSpec) -> Result<(), String> {
             r.map(|s| vec![s.ten.rms, s.ten.effort])
         },
     )?;
+    // The run's page: the heat map (Fig 5.1) and the grid.
+    let png = o.out.join("sweep.png");
+    let grid = std::fs::read_to_string(o.out.join("sweep.csv")).unwrap_or_default();
+    let mut md = String::from("## The grid (sweep.csv)\n\n");
+    for (k, line) in grid.lines().enumerate() {
+        let _ = writeln!(md, "| {} |", line.trim_end_matches(',').replace(',', " | "));
+        if k == 0 {
+            let _ = writeln!(md, "|---|");
+        }
+    }
+    let command: Vec<String> = std::env::args().collect();
+    let html = crate::report::index_html(
+        "armc-experiments closed-loop --sweep",
+        &command.join(" "),
+        &md,
+        &[crate::report::Section {
+            title: "Fig 5.1: the RMS error against p and T".into(),
+            system: Some("systems/fig-5-1-sweep.ssd".into()).filter(|s| o.out.join(s).is_file()),
+            figures: vec![("sweep.png".into(), crate::report::figure_title(&png))],
+        }],
+    );
+    let index = crate::report::write_index(&o.out, &html)?;
+    println!("report: {}", index.display());
     if failed > 0 {
         return Err(format!("{failed} sweep runs failed (see sweep.csv)"));
     }

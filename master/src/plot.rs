@@ -178,9 +178,33 @@ pub struct PlotOptions {
     pub caption: Option<String>,
 }
 
+/// The units of the signals of `results` that declare one, from the
+/// `summary.json` that `armc run` writes beside it (empty without one).
+pub fn units_beside(results: &Path) -> std::collections::BTreeMap<String, String> {
+    #[derive(serde::Deserialize)]
+    struct Units {
+        #[serde(default)]
+        units: std::collections::BTreeMap<String, String>,
+    }
+    results
+        .parent()
+        .map(|d| d.join("summary.json"))
+        .and_then(|p| std::fs::read_to_string(p).ok())
+        .and_then(|s| serde_json::from_str::<Units>(&s).ok())
+        .map(|u| u.units)
+        .unwrap_or_default()
+}
+
 impl PlotOptions {
-    /// The figure these options describe for `vars` of `results`.
+    /// The figure these options describe for `vars` of `results`: the
+    /// units of `summary.json` beside it, where the run declared them, in
+    /// the legend and the y label.
     pub fn figure(&self, results: &Path, vars: &[String]) -> Figure {
+        let units = units_beside(results);
+        let with_unit = |v: &String| match units.get(v) {
+            Some(u) => format!("{v} ({u})"),
+            None => v.clone(),
+        };
         let x = self.x.clone().unwrap_or_else(|| "time".to_string());
         Figure {
             title: self.title.clone().unwrap_or_else(|| {
@@ -200,8 +224,11 @@ impl PlotOptions {
                     x.clone()
                 }
             }),
-            y_label: self.y_label.clone().unwrap_or_else(|| vars.join(", ")),
-            legend: vars.to_vec(),
+            y_label: self
+                .y_label
+                .clone()
+                .unwrap_or_else(|| vars.iter().map(with_unit).collect::<Vec<_>>().join(", ")),
+            legend: vars.iter().map(with_unit).collect(),
             caption: self
                 .caption
                 .clone()

@@ -87,3 +87,24 @@ def test_the_tuning_objective_is_against_the_trial_number(tmp_path):
     assert d["x_label"] == "trial number" and "time" not in d["x_label"]
     assert "int.x:rms" in d["y_label"] and d["legend"] == ["objective", "best so far"]
     assert "trial number" in d["title"] and "3 trials" in d["caption"] and "seed" in d["caption"]
+
+
+def test_armc_plot_labels_take_the_units_the_run_declared(tmp_path):
+    """`armc run` writes each recorded signal's unit (its model description's)
+    into summary.json; `armc plot` of those results puts them in the legend
+    and the y label. PhantomPlant's position is in mm, the controller's
+    torque in N.mm (modeldescriptions/)."""
+    out = tmp_path / "loop"
+    res = subprocess.run([str(ARMC), "run", str(ROOT / "systems" / "armc_loop.ssd"), "--stop-time", "0.05",
+                          "--record", "plant.position1", "--record", "ctrl.torque1", "--out", str(out)],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["units"] == {"plant.position1": "mm", "ctrl.torque1": "N.mm"}
+    png = tmp_path / "f.png"
+    res = subprocess.run([str(ARMC), "plot", str(out / "results.csv"), "--vars", "plant.position1,ctrl.torque1",
+                          "--out", str(png)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    d = description(png)
+    assert d["legend"] == ["plant.position1 (mm)", "ctrl.torque1 (N.mm)"]
+    assert d["y_label"] == "plant.position1 (mm), ctrl.torque1 (N.mm)"

@@ -71,7 +71,14 @@ pub fn run(system: &SystemSpec, opts: &RunOptions) -> Outcome {
 fn run_here(system: &SystemSpec, opts: &RunOptions, shared: &Shared) -> Outcome {
     let started = Instant::now();
     let mut summary = base_summary(system, opts);
-    let error = run_inner(system, opts, shared, &mut summary.components).err();
+    let error = run_inner(
+        system,
+        opts,
+        shared,
+        &mut summary.components,
+        &mut summary.units,
+    )
+    .err();
     if shared.is_abandoned() {
         // The watcher has reported this run; it ended long after its limit.
         return Outcome { summary, error };
@@ -160,6 +167,7 @@ fn run_inner(
     opts: &RunOptions,
     shared: &Shared,
     components_out: &mut Vec<ComponentSummary>,
+    units: &mut std::collections::BTreeMap<String, String>,
 ) -> Result<(), MasterError> {
     fmu_log::install(true);
     std::fs::create_dir_all(&opts.out_dir)
@@ -254,6 +262,10 @@ fn run_inner(
     plan.read_only(&wanted);
     let slot = plan.compact();
     let recorded: Vec<usize> = recorded.iter().map(|o| slot[*o]).collect();
+    units.extend(recorded.iter().filter_map(|o| {
+        let out = &plan.outputs[*o];
+        out.var.unit.clone().map(|u| (out.name.clone(), u))
+    }));
     shared.set_recorder(Recorder::create_as(
         &opts.out_dir.join(opts.format.file_name()),
         recorded

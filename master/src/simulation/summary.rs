@@ -66,6 +66,9 @@ pub struct Summary {
     pub components: Vec<ComponentSummary>,
     /// Statistics of the recorded signals.
     pub signals: BTreeMap<String, SignalStats>,
+    /// The unit of each recorded signal that declares one (its model
+    /// description's `unit`), for plots and readers of the results.
+    pub units: BTreeMap<String, String>,
     /// The results file.
     pub results: String,
     /// Why the run stopped early, if it did.
@@ -98,6 +101,7 @@ pub(super) fn base_summary(system: &SystemSpec, opts: &RunOptions) -> Summary {
         master_time_s: None,
         components: Vec::new(),
         signals: BTreeMap::new(),
+        units: BTreeMap::new(),
         results: opts
             .out_dir
             .join(opts.format.file_name())
