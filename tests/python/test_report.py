@@ -14,6 +14,7 @@ runs no scripts), every image must load in Chromium, the browser console
 must stay free of errors, and a screenshot is kept in
 out/test-screenshots/ (the test's output)."""
 
+import json
 import re
 import shutil
 import subprocess
@@ -120,6 +121,14 @@ def test_the_report_is_self_contained(closed_loop_report):
     assert any(u.endswith("error-3d.png") for u in refs.loads)
     assert any(u.endswith(".ssd") for u in refs.links)
     assert "armc-experiments" in text and "closed-loop --quick" in text
+    # Every figure on the page says what it shows: its description beside it
+    # (the Figure it was drawn from) has a title naming the heart seed, both
+    # axis labels and a caption; a legend wherever it draws more than one line.
+    for url in refs.loads:
+        d = json.loads((page.parent / url).with_suffix(".json").read_text())
+        assert "seed 1" in d["title"], (url, d["title"])
+        assert d["x_label"] and d["y_label"] and d["caption"], (url, d)
+        assert len(d["legend"]) != 1, (url, d["legend"])
 
 
 def test_the_report_opens_in_chromium_without_errors(closed_loop_report):
@@ -189,4 +198,22 @@ def test_the_tuning_report_shows_objective_best_and_importances(tune_report):
     shares = [float(x) for x in re.findall(r"<td>(?:gain\.k|int\.x0)</td><td>([\d.]+)</td>", text)]
     assert len(shares) == 2 and abs(sum(shares) - 1) < 2e-3, shares
     images, broken, console = open_page(page, "tune-index.png")
+    assert images == 1 and not broken and not console, (images, broken, console)
+
+
+def test_the_sweep_report_shows_the_heat_map(tmp_path):
+    """`closed-loop --sweep` (Fig 5.1, 72 runs, about 7 s) writes its page
+    with the heat map and the grid; it opens in Chromium without errors."""
+    out = tmp_path / "sweep"
+    res = subprocess.run([str(TARGET / "release" / "armc-experiments"), "closed-loop", "--sweep",
+                          "--out", str(out)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr[-3000:]
+    page = out / "index.html"
+    refs = self_contained(page)
+    assert refs.loads == ["sweep.png"]
+    d = json.loads((out / "sweep.json").read_text())
+    assert "Fig 5.1" in d["title"] and "horizon T" in d["x_label"] and "order p" in d["y_label"]
+    assert "seed 1" in d["caption"]
+    assert page.read_text().count("<tr>") == 1 + 72, "the grid's 72 cells and its header"
+    images, broken, console = open_page(page, "sweep-index.png")
     assert images == 1 and not broken and not console, (images, broken, console)
