@@ -854,6 +854,19 @@ const FILTERED: usize = 14;
 /// Column 17 + i of [`recorded`]: HeartMotion's measured position, axis i.
 const MEASURED: usize = 17;
 
+/// The squared 3-D error at row `k` of the [`recorded`] columns `c`: against
+/// the noise-free heart (breathing + heartbeat) and against the measured
+/// position.
+fn squared_errors(c: &[Vec<f64>], k: usize) -> (f64, f64) {
+    let (mut e, mut d) = (0.0, 0.0);
+    for i in 0..3 {
+        let heart = c[4 * i][k] + c[4 * i + 1][k];
+        e += (c[4 * i + 2][k] - heart).powi(2);
+        d += (c[4 * i + 2][k] - c[MEASURED + i][k]).powi(2);
+    }
+    (e, d)
+}
+
 /// The metrics of `results`, a run of `system`, over [t0, t1]; `fault_at`
 /// (s) is when an injected fault begins. Flagged: the rhythm irregular or
 /// the whisker sensor out of range.
@@ -876,11 +889,10 @@ pub fn metrics(
         if t < t0 || t > t1 + 1e-9 {
             continue;
         }
-        let (mut e, mut d, mut ef, mut u) = (0.0, 0.0, 0.0, 0.0);
+        let (e, d) = squared_errors(&c, k);
+        let (mut ef, mut u) = (0.0, 0.0);
         for i in 0..3 {
             let heart = c[4 * i][k] + c[4 * i + 1][k];
-            e += (c[4 * i + 2][k] - heart).powi(2);
-            d += (c[4 * i + 2][k] - c[MEASURED + i][k]).powi(2);
             ef += (c[4 * i + 2][k] - c[FILTERED + i][k]).powi(2);
             noise2 += (c[MEASURED + i][k] - heart).powi(2);
             u += c[4 * i + 3][k].powi(2);
@@ -1017,12 +1029,7 @@ fn case_figures(out: &Path, case: &Case, o: &Options) -> Result<Vec<PathBuf>, St
         if t < t0 || t > t1 + 1e-9 {
             continue;
         }
-        let (mut e, mut d) = (0.0, 0.0);
-        for i in 0..3 {
-            let heart = c[4 * i][k] + c[4 * i + 1][k];
-            e += (c[4 * i + 2][k] - heart).powi(2);
-            d += (c[4 * i + 2][k] - c[MEASURED + i][k]).powi(2);
-        }
+        let (e, d) = squared_errors(&c, k);
         errors.push(e.sqrt());
         let _ = writeln!(csv, "{t},{},{}", e.sqrt(), d.sqrt());
     }

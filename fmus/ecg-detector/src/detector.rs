@@ -247,6 +247,14 @@ impl Persist for EcgDetector {
         }
         self.cycle.load(r)?;
         self.n = r.u64("input samples")?;
+        // 2^53 samples are 800 000 years at 360 Hz: more is a forged state
+        // (and would leave the sample times' f64 arithmetic inexact).
+        if self.n > 1 << 53 {
+            return Err(StateError(format!(
+                "input samples: {} is not a sample count",
+                self.n
+            )));
+        }
         for (st, kind) in self.status.iter_mut().zip([Kind::Qrs, Kind::T, Kind::P]) {
             st.count = r.u64("wave count")?;
             st.latest = get_opt::<2>(r, "latest wave")?.map(|[peak, decided]| Wave {
