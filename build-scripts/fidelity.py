@@ -2,7 +2,8 @@
 the comparison with the thesis and the bandwidth runs of seed 1 (the
 tables' seed), and, held out, the same comparison's verdicts on seeds 2-4.
 
-Usage: python build-scripts/fidelity.py OUT_DIR DOC  (OUT_DIR/seed<N>/tables.md)
+Usage: python build-scripts/fidelity.py OUT_DIR DOC [SEED...]  (OUT_DIR/seed<N>/tables.md;
+every seed there unless SEEDs are given)
 """
 
 import re
@@ -32,7 +33,13 @@ def verdicts(text):
 
 def main():
     out, doc = Path(sys.argv[1]), Path(sys.argv[2])
-    seeds = sorted(int(p.name[4:]) for p in out.glob("seed*") if (p / "tables.md").exists())
+    if len(sys.argv) > 3:
+        seeds = sorted(int(s) for s in sys.argv[3:])
+        missing = [s for s in seeds if not (out / f"seed{s}" / "tables.md").exists()]
+        if missing:
+            raise SystemExit(f"no tables of seeds {missing} in {out}: run build-scripts/fidelity")
+    else:
+        seeds = sorted(int(p.name[4:]) for p in out.glob("seed*") if (p / "tables.md").exists())
     if 1 not in seeds:
         raise SystemExit(f"{out}/seed1/tables.md is missing: run build-scripts/fidelity")
     text = {s: (out / f"seed{s}" / "tables.md").read_text() for s in seeds}

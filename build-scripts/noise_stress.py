@@ -22,6 +22,7 @@ def main():
     ap.add_argument("--dirs", required=True, help="file listing the noisy databases, one per line")
     ap.add_argument("--out", required=True)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--records", nargs="+", default=["118", "119"])
     a = ap.parse_args()
     dirs = [Path(d) for d in Path(a.dirs).read_text().split()]
     out = Path(a.out)
@@ -29,7 +30,7 @@ def main():
     for d in dirs:
         kind, snr = d.name.split("_")
         snr = float(snr.removesuffix("dB"))
-        run = subprocess.run([sys.executable, str(HERE / "peers.py"), "--db", str(d), "--records", "118", "119",
+        run = subprocess.run([sys.executable, str(HERE / "peers.py"), "--db", str(d), "--records", *a.records,
                               "--out", str(d / "peers"), "--jobs", str(a.jobs)], capture_output=True, text=True)
         if run.returncode != 0:
             sys.exit(f"noise-stress: peers on {d} failed:\n{run.stderr}")
@@ -42,7 +43,7 @@ def main():
     labels = {"armc": ("EcgDetector FMU (ours)", True)}
     labels.update({p[0]: (p[1], p[2]) for p in peers.PEERS})
     keys = list(labels)
-    md = ["# Noise stress test: MIT-BIH 118 and 119 with synthesised noise",
+    md = [f"# Noise stress test: MIT-BIH {' and '.join(a.records)} with synthesised noise",
           "",
           "Noise models and protocol: experiments/src/noise_stress.rs (EC57 / nst: 5 min clean, then 2 min "
           "noisy and 2 min clean in turn; SNR = 10 log10(S/N), S = A^2/8 from the QRS peak-to-peak "

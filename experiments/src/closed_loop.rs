@@ -141,6 +141,12 @@ pub struct Metrics {
     pub measured_rms: f64,
     /// 3-D maximum error against the measured data (mm).
     pub measured_max: f64,
+    /// 3-D RMS error against the measured data at HeartMotion's samples
+    /// only (mm): at the first loop tick at or after each sample instant
+    /// j / fs (within one loop step), where the data as any data set
+    /// delivers it is the sample itself, not its interpolation or
+    /// extrapolation.
+    pub sample_rms: f64,
     /// 3-D RMS of the measured position minus the truth (mm): the data's
     /// noise, outliers and (data set (b)) extrapolation error.
     pub measured_noise: f64,
@@ -875,8 +881,10 @@ pub fn metrics(
     system: usize,
     (t0, t1): (f64, f64),
     fault_at: Option<f64>,
+    sample_rate: f64,
 ) -> Result<Metrics, String> {
     let (time, c) = plot::read_columns(results, &recorded(system)).map_err(err)?;
+    let (mut s2, mut ns, mut last_sample) = (0.0, 0usize, None);
     let mut fault_latency = None;
     let (mut e2, mut u2, mut max, mut n) = (0.0, 0.0, 0.0_f64, 0usize);
     let (mut d2, mut dmax, mut filt2) = (0.0, 0.0_f64, 0.0);
@@ -890,6 +898,14 @@ pub fn metrics(
             continue;
         }
         let (e, d) = squared_errors(&c, k);
+        // The sample a tick reads is the latest at or before it (up to the
+        // generator's rounding of times on the grid).
+        let sample = (t * sample_rate + 1e-9).floor();
+        if last_sample != Some(sample) {
+            last_sample = Some(sample);
+            s2 += d;
+            ns += 1;
+        }
         let (mut ef, mut u) = (0.0, 0.0);
         for i in 0..3 {
             let heart = c[4 * i][k] + c[4 * i + 1][k];
@@ -941,6 +957,7 @@ pub fn metrics(
         max,
         measured_rms: (d2 / n as f64).sqrt(),
         measured_max: dmax,
+        sample_rms: (s2 / ns.max(1) as f64).sqrt(),
         filtered_rms: (filt2 / n as f64).sqrt(),
         measured_noise: (noise2 / n as f64).sqrt(),
         effort: (u2 / n as f64).sqrt(),
@@ -951,6 +968,36 @@ pub fn metrics(
         fault_latency,
         safe_fraction: nsafe as f64 / n as f64,
     })
+}
+
+/// HeartMotion's data sample rate (Hz) in a run with the assignments
+/// `sets`: the last `heart.sampleRate`, else the start value of
+/// `sampleRate` in HeartMotion's model description (its one source).
+fn heart_sample_rate(sets: &[&String]) -> Result<f64, String> {
+    const NAME: &str = "sampleRate";
+    let parse = |v: &str| {
+        v.parse::<f64>()
+            .ok()
+            .filter(|f| f.is_finite() && *f > 0.0)
+            .ok_or_else(|| format!("HeartMotion's {NAME} '{v}' is not a positive number"))
+    };
+    if let Some(v) = sets
+        .iter()
+        .rev()
+        .find_map(|s| s.strip_prefix("heart.sampleRate="))
+    {
+        return parse(v);
+    }
+    let md = armc_fmi2_xml::ModelDescription::parse(include_str!(
+        "../../modeldescriptions/HeartMotion.xml"
+    ))?;
+    let start = md
+        .variables
+        .iter()
+        .find(|v| v.name == NAME)
+        .and_then(|v| v.start.as_deref())
+        .ok_or_else(|| format!("HeartMotion's model description has no start value of {NAME}"))?;
+    parse(start)
 }
 
 /// A run's metrics over the 10 s and (unless quick) 56 s windows.
@@ -977,11 +1024,13 @@ fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result
         r.format = RESULTS;
     })?;
     let results = out.join(RESULTS.file_name());
+    let fs = heart_sample_rate(&sets)?;
     let ten = metrics(
         &results,
         case.system,
         (o.warmup, o.warmup + 10.0),
         case.fault_at,
+        fs,
     )?;
     let all = if quick {
         None
@@ -991,6 +1040,7 @@ fn run_case(system: &SystemSpec, case: &Case, o: &Options, out: &Path) -> Result
             case.system,
             (o.warmup, stop),
             case.fault_at,
+            fs,
         )?)
     };
     Ok(Scored {
@@ -1943,8 +1993,10 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
     if f.label.starts_with("max") {
         let mut found = Vec::new();
         let mut parts = Vec::new();
+        let mut bracket = None;
         if let Some(m) = find(&without_outliers(&c.name)).and_then(|s| window(s, f.label)) {
             found.push(m.measured_max);
+            bracket = Some(m.measured_max);
             parts.push(format!(
                 "an outlier of the measured data sets it: on the same data without outliers \
                  (the thesis removed some, 2.2) {:.3} ({:.2}×)",
@@ -1976,6 +2028,19 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
         if parts.is_empty() {
             return "unexplained".into();
         }
+        // The thesis removed some of its outliers, not all (2.2): a figure
+        // between ours with all of them and ours with none is what that leaves.
+        if verdict(&found) == "unexplained"
+            && let Some(w) = bracket
+            && (w..=f.data).contains(&f.thesis)
+        {
+            parts.push(format!(
+                "the thesis's figure lies between ours with the outliers ({:.3}) and without \
+                 them ({w:.3}), as its data, with some of them removed, would leave",
+                f.data
+            ));
+            return format!("explained: {}", parts.join("; "));
+        }
         return format!("{}: {}", verdict(&found), parts.join("; "));
     }
     if f.label.starts_with("RMS") {
@@ -1999,11 +2064,16 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
         if c.table == "5.3"
             && let Some(m) = window(s, f.label)
         {
+            found.push(m.sample_rms);
             parts.push(format!(
-                "data set (b)'s measured position is the online extrapolation of the samples, \
-                     {:.3} mm RMS from the heart (against the truth ours is {:.3}); the thesis's \
-                     figure, as low as Table 5.4's, suggests it scored at the samples",
-                m.measured_noise, m.rms
+                "data set (b)'s measured position between samples is their online \
+                 extrapolation, {:.3} mm RMS from the heart (against the truth ours is {:.3}); \
+                 scored at the samples only (each one's first loop tick), as low as Table 5.4's \
+                 figures suggest the thesis scored, ours is {:.3} ({:.2}×)",
+                m.measured_noise,
+                m.rms,
+                m.sample_rms,
+                m.sample_rms / f.thesis
             ));
         }
         if !parts.is_empty() {
@@ -2066,12 +2136,28 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
     if f.label.starts_with("effort")
         && let Some(sum) = window(s, f.label).map(|m| m.effort_sum)
     {
-        return format!(
-            "{}, if the thesis added the axes' RMS efforts (its tables do not say how the \
-                 three combine): summed, ours is {sum:.1} ({:.2}×); axis 1 carries most of it",
-            verdict(&[sum]),
+        let mut found = vec![sum];
+        let mut text = format!(
+            "if the thesis added the axes' RMS efforts (its tables do not say how the three \
+             combine): summed, ours is {sum:.1} ({:.2}×); axis 1 carries most of it",
             sum / f.thesis
         );
+        // The thesis's exact reference was the future of its measured data (5.2).
+        if c.name.starts_with("RHMPC, exact reference") && !c.name.starts_with(MEASURED_EXACT) {
+            let from_data = c.name.replacen("RHMPC, exact reference", MEASURED_EXACT, 1);
+            if let Some(m) = find(&from_data).and_then(|s| window(s, f.label)) {
+                found.push(m.effort_sum);
+                let _ = write!(
+                    text,
+                    "; with the reference from the measured data, as the thesis's was, ours \
+                     spends {:.1} ({:.1} summed, {:.2}×)",
+                    m.effort,
+                    m.effort_sum,
+                    m.effort_sum / f.thesis
+                );
+            }
+        }
+        return format!("{}, {text}", verdict(&found));
     }
     "unexplained".into()
 }
@@ -2176,5 +2262,84 @@ mod tests {
                 .filter(|c| c.table != "5.2")
                 .all(|c| !c.sets.iter().any(|s| s.starts_with("est.zeroPhaseFile=")))
         );
+    }
+
+    #[test]
+    fn scored_at_the_samples_the_extrapolation_between_them_drops_out() {
+        // Analytic: samples ±a alternating at fs = 250 Hz on axis x, read by
+        // a 2 kHz loop as data set (b) delivers them, extrapolated from the
+        // latest two, p1 + u (p1 − p0) = ±a (1 + 2u) at u = k/8, with the
+        // heart and the end effector at rest. At the samples the error is a;
+        // over every tick a · sqrt(mean_k (1 + k/4)²).
+        let (a, fs) = (0.3, 250.0);
+        let d = tempfile::tempdir().unwrap();
+        let results = d.path().join("results.csv");
+        let names = recorded(0);
+        let mut csv = format!("time,{}\n", names.join(","));
+        for k in 0..=2000 {
+            let t = k as f64 / 2000.0;
+            let (j, u) = (k / 8, (k % 8) as f64 / 8.0);
+            let p1 = if j % 2 == 0 { a } else { -a };
+            let m = p1 + u * 2.0 * p1;
+            let row: Vec<String> = names
+                .iter()
+                .map(|n| {
+                    if n == "heart.positionX" {
+                        m.to_string()
+                    } else {
+                        "0".into()
+                    }
+                })
+                .collect();
+            csv += &format!("{t},{}\n", row.join(","));
+        }
+        std::fs::write(&results, csv).unwrap();
+        let m = metrics(&results, 0, (0.0, 1.0), None, fs).unwrap();
+        assert!((m.sample_rms - a).abs() < 1e-12, "{}", m.sample_rms);
+        let mean: f64 = (0..8).map(|k| (1.0 + k as f64 / 4.0).powi(2)).sum::<f64>() / 8.0;
+        // 2001 ticks: the last (t = 1 s) is a sample's first tick too.
+        let all = ((mean * 2000.0 + 1.0) / 2001.0).sqrt() * a;
+        assert!(
+            (m.measured_rms - all).abs() < 1e-12,
+            "{} {all}",
+            m.measured_rms
+        );
+    }
+
+    #[test]
+    fn a_maximum_between_the_runs_with_and_without_outliers_is_explained_by_them() {
+        // Table 5.4's ECG-period maximum at 56 s, 2.896 mm, beside ours with
+        // the outliers (5.2) and without them (1.8): the thesis removed some
+        // of its outliers (2.2), so a figure between the two is explained;
+        // both above 1.5× the thesis's, it is not.
+        let o = Cli::parse_from(["closed-loop", "--out", "/tmp/armc-explain"]).o;
+        let base = cases(&o)
+            .into_iter()
+            .find(|c| c.name == "RHMPC, ECG period (4.4)")
+            .unwrap();
+        let mut clean = base.clone();
+        clean.name = without_outliers(&base.name);
+        let f = Figure {
+            label: "max 56 s",
+            thesis: 2.896,
+            truth: 1.4,
+            data: 5.2,
+        };
+        let score = |max: f64| Scored {
+            ten: Metrics::default(),
+            all: Some(Metrics {
+                measured_max: max,
+                ..Metrics::default()
+            }),
+            wall: 0.0,
+            real_time_factor: 0.0,
+        };
+        let s = score(5.2);
+        for (without, verdict) in [(1.8, "explained: "), (4.9, "unexplained: ")] {
+            let w = score(without);
+            let why = explain(&base, &s, &f, &[(&base, &s), (&clean, &w)]);
+            assert!(why.starts_with(verdict), "{without}: {why}");
+            assert_eq!(why.contains("lies between"), without < f.thesis, "{why}");
+        }
     }
 }

@@ -61,6 +61,14 @@ struct NoiseArgs {
     /// Seed of the noise
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Kinds of noise: bw (baseline wander), ma (muscle artefact), em
+    /// (electrode motion)
+    #[arg(long, num_args = 1.., default_values_t = armc_experiments::noise_stress::KINDS.map(String::from))]
+    kinds: Vec<String>,
+    /// Signal-to-noise ratios (dB)
+    #[arg(long, num_args = 1.., allow_negative_numbers = true,
+          default_values_t = armc_experiments::noise_stress::SNRS_DB)]
+    snrs: Vec<f64>,
 }
 
 #[derive(clap::Args)]
@@ -161,7 +169,11 @@ fn main() -> ExitCode {
         Command::ClosedLoop(o) => closed_loop::experiments(&o),
         Command::EcgBench(a) => ecg_bench(a),
         Command::NoiseRecords(a) => armc_experiments::noise_stress::write_all(
-            &a.db, &a.records, &a.out, a.seed,
+            &a.db,
+            &a.records,
+            &a.out,
+            a.seed,
+            (&a.kinds, &a.snrs),
         )
         .map(|dirs| {
             for d in dirs {

@@ -258,17 +258,28 @@ fn write_record(
     Ok(())
 }
 
-/// Writes every kind × SNR of `records` from `db` into `out`; returns the
-/// condition directories in order (kind, then SNR).
+/// Writes each of `kinds` (of [`KINDS`]) × `snrs` (dB) of `records` from
+/// `db` into `out`; returns the condition directories in order (kind, then
+/// SNR). A kind's noise is seeded by `seed`, the kind's place in [`KINDS`]
+/// and the record's in `records`, so a slice of the kinds or SNRs gives the
+/// full test's records.
 pub fn write_all(
     db: &Path,
     records: &[String],
     out: &Path,
     seed: u64,
+    (kinds, snrs): (&[String], &[f64]),
 ) -> Result<Vec<PathBuf>, String> {
     let mut dirs = Vec::new();
-    for (ki, kind) in KINDS.iter().enumerate() {
-        for snr in SNRS_DB {
+    for kind in kinds {
+        let ki = KINDS
+            .iter()
+            .position(|k| k == kind)
+            .ok_or_else(|| format!("noise kind '{kind}' is none of {}", KINDS.join(", ")))?;
+        if let Some(bad) = snrs.iter().find(|s| !s.is_finite()) {
+            return Err(format!("SNR {bad} dB is not a finite number"));
+        }
+        for snr in snrs {
             dirs.push(out.join(format!("{kind}_{snr}dB")));
         }
         for (ri, record) in records.iter().enumerate() {
@@ -281,7 +292,7 @@ pub fn write_all(
             let beats = armc_wfdb::score::reference_beats(&ann);
             let s = signal_power(&x, &beats, fs);
             let unit = noise(kind, x.len(), fs, seed ^ ((ki as u64) << 32) ^ ri as u64)?;
-            for snr in SNRS_DB {
+            for &snr in snrs {
                 let noisy = add(&x, &unit, s, snr, fs);
                 let dir = out.join(format!("{kind}_{snr}dB"));
                 write_record(&dir, record, fs, &rec.header.signals[0], &noisy, &atr)?;

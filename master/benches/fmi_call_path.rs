@@ -86,10 +86,12 @@ fn main() {
     if std::env::args().any(|a| a == "--list") {
         return;
     }
+    // --test, criterion's flag: one round, to check that the bench runs.
+    let test = std::env::args().any(|a| a == "--test");
     let per = |d: Duration| d.as_nanos() as f64 / (3 * STEPS) as f64;
     // Alternated, best of five each: the order does not favour either.
     let (mut d, mut c) = (Duration::MAX, Duration::MAX);
-    for _ in 0..5 {
+    for _ in 0..if test { 1 } else { 5 } {
         d = d.min(direct());
         c = c.min(through_the_crate());
     }

@@ -148,6 +148,8 @@ fn main() {
     if std::env::args().any(|a| a == "--list") {
         return;
     }
+    // --test, criterion's flag: one round, to check that the bench runs.
+    let test = std::env::args().any(|a| a == "--test");
     // cargo bench adds its own flags (--bench); the system is the other one.
     let Some(path) = std::env::args().skip(1).find(|a| !a.starts_with("--")) else {
         eprintln!(
@@ -158,7 +160,7 @@ fn main() {
     let path = PathBuf::from(path);
     let mut best = [Duration::MAX; 4];
     let mut steps = 0;
-    for _ in 0..LOOP_ROUNDS {
+    for _ in 0..if test { 1 } else { LOOP_ROUNDS } {
         let (d, n) = direct_plan(&path, LOOP_STOP);
         steps = n;
         let round = [

@@ -94,9 +94,15 @@ fn main() {
         // cargo bench probes with --list; nothing to list for this harness.
         return;
     }
+    // --test, criterion's flag: one round, to check that the bench runs.
+    let rounds = if std::env::args().any(|a| a == "--test") {
+        1
+    } else {
+        ROUNDS
+    };
     let per = |d: Duration| d.as_nanos() as f64 / (STEPS * COMPONENTS) as f64;
     let mut best = [Duration::MAX; 4];
-    for _ in 0..ROUNDS {
+    for _ in 0..rounds {
         let round = [
             direct(),
             master(None),

@@ -104,19 +104,7 @@ pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
     }
     match path.extension().and_then(|e| e.to_str()) {
         Some("ssp") => {
-            let file = std::fs::File::open(path).map_err(|e| sys_err(path, e.to_string()))?;
-            let mut zip = zip::ZipArchive::new(file)
-                .map_err(|e| sys_err(path, format!("not a zip archive: {e}")))?;
-            let dir = tempfile::Builder::new()
-                .prefix("armc-ssp-")
-                .tempdir()
-                .map_err(|e| {
-                    sys_err(
-                        path,
-                        format!("cannot create a directory to unpack into: {e}"),
-                    )
-                })?;
-            zip.extract(dir.path())
+            let dir = crate::unpack::extract(path, "armc-ssp-")
                 .map_err(|e| sys_err(path, format!("cannot unpack: {e}")))?;
             let ssd = dir.path().join("SystemStructure.ssd");
             if !ssd.is_file() {
@@ -140,15 +128,7 @@ pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
 /// The model description of the `.fmu` at `path`, read from the archive
 /// without unpacking it.
 pub fn read_description(path: &Path) -> Result<armc_fmi2_xml::ModelDescription, MasterError> {
-    use std::io::Read;
-    let file = std::fs::File::open(path).map_err(|e| sys_err(path, e.to_string()))?;
-    let mut zip =
-        zip::ZipArchive::new(file).map_err(|e| sys_err(path, format!("not a zip archive: {e}")))?;
-    let mut text = String::new();
-    zip.by_name("modelDescription.xml")
-        .map_err(|e| sys_err(path, format!("no modelDescription.xml at the root: {e}")))?
-        .read_to_string(&mut text)
-        .map_err(|e| sys_err(path, format!("modelDescription.xml: {e}")))?;
+    let text = crate::unpack::read_description(path).map_err(|e| sys_err(path, e))?;
     armc_fmi2_xml::ModelDescription::parse_fmi(&text)
         .map_err(|e| sys_err(path, format!("modelDescription.xml: {e}")))
 }

@@ -138,6 +138,27 @@ def test_the_generated_pages_are_current(tmp_path):
     assert not stale, f"doc/src/{stale} are not what their sources give now: run bash build-scripts/docs --generate"
 
 
+HELD_OUT = "## The same comparison on other heart seeds"
+
+
+def test_the_fidelity_page_is_what_build_scripts_fidelity_writes(tmp_path):
+    """doc/src/fidelity.md's seed-1 part (the comparison with the thesis, the
+    bandwidth runs, seed 1's verdicts) is what the closed-loop runs give now:
+    build-scripts/fidelity on seed 1 only (about 45 s; seeds 2-4 take three
+    times that and are left to the full run)."""
+    doc = tmp_path / "fidelity.md"
+    res = subprocess.run(["bash", str(ROOT / "build-scripts" / "fidelity"), "--seeds", "1",
+                          "--out", str(tmp_path / "runs"), "--doc", str(doc)],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout + res.stderr
+    fresh, page = doc.read_text(), (GUIDE / "fidelity.md").read_text()
+    head = lambda t: t.split(HELD_OUT)[0]
+    seed1 = lambda t: [line for line in t.split(HELD_OUT)[1].splitlines() if line.startswith("| 1 |")]
+    stale = "doc/src/fidelity.md is not what the runs give now: run bash build-scripts/fidelity"
+    assert head(fresh) == head(page), stale
+    assert seed1(fresh) == seed1(page) and len(seed1(page)) == 1, stale
+
+
 def equation_rows():
     rows = []
     for line in (GUIDE / "equations.md").read_text().splitlines():
@@ -225,7 +246,9 @@ def test_the_command_runs(block, tmp_path):
     if "../shared/data" in script and not DATA_DIR.is_dir():
         pytest.skip(f"SKIPPED: {block.where} reads ../shared/data, which is absent ({DATA_DIR})")
     work = workdir(tmp_path)
-    env = dict(os.environ, ARMC_DATA_DIR=str(tmp_path / "shared" / "data"))
+    # The peers' venv (build-scripts/peers) is the checkout's, made once.
+    env = dict(os.environ, ARMC_DATA_DIR=str(tmp_path / "shared" / "data"),
+               ARMC_PEERS_VENV=str(ROOT / ".venv-peers"))
     log = tmp_path / "output.txt"
     with open(log, "w") as out_file:
         # Output to a file, not a pipe: a block that starts servers in the

@@ -274,7 +274,15 @@ fn element<'a>(
     Ok(index)
 }
 
-/// Parses `text` into its elements (the root: [`Document::root`]).
+/// How deep elements may nest: a model description nests 5 levels, an SSD
+/// about 10; far deeper is a hostile file, refused before the tree's
+/// recursive walks could overflow the stack.
+pub const MAX_DEPTH: usize = 256;
+
+/// Parses `text` into its elements (the root: [`Document::root`]). Refused
+/// with the line: a document type declaration (FMI and SSP files have none;
+/// its entities could expand without bound), elements nested deeper than
+/// [`MAX_DEPTH`], an entity other than XML's five and character references.
 pub fn parse(text: &str) -> Result<Document<'_>, String> {
     let mut reader = Reader::from_str(text);
     let mut lines = Lines::new(text);
@@ -294,8 +302,21 @@ pub fn parse(text: &str) -> Result<Document<'_>, String> {
             .map_err(|e| format!("line {}: XML error: {e}", lines.at(pos)))?;
         match event {
             Event::Start(e) => {
+                if stack.len() >= MAX_DEPTH {
+                    return Err(format!(
+                        "line {}: elements nested deeper than {MAX_DEPTH} levels",
+                        lines.at(pos)
+                    ));
+                }
                 let i = element(&mut doc, text, lines.at(pos), &e, stack.last().copied())?;
                 stack.push(i);
+            }
+            Event::DocType(_) => {
+                return Err(format!(
+                    "line {}: a document type declaration (<!DOCTYPE>) is not accepted: \
+                     FMI and SSP files have none, and its entities could expand without bound",
+                    lines.at(pos)
+                ));
             }
             Event::Empty(e) => {
                 element(&mut doc, text, lines.at(pos), &e, stack.last().copied())?;
@@ -365,5 +386,31 @@ mod tests {
     fn malformed_is_an_error() {
         assert!(parse("<a><b></a>").is_err());
         assert!(parse("").is_err());
+    }
+
+    #[test]
+    fn hostile_xml_is_refused_with_its_line() {
+        // Nesting past the limit (a million levels would overflow the
+        // recursive walks' stack), refused at the first level too many.
+        let deep = format!(
+            "<a>\n{}{}",
+            "<b>".repeat(MAX_DEPTH),
+            "</b>".repeat(MAX_DEPTH)
+        );
+        assert_eq!(
+            parse(&deep).unwrap_err(),
+            format!("line 2: elements nested deeper than {MAX_DEPTH} levels")
+        );
+        let ok = format!("{}{}", "<b>".repeat(MAX_DEPTH), "</b>".repeat(MAX_DEPTH));
+        assert!(parse(&ok).is_ok());
+        // The billion laughs: refused at its declaration.
+        let laughs = "<?xml version=\"1.0\"?>\n<!DOCTYPE lolz [<!ENTITY lol \"lol\">\n\
+                      <!ENTITY lol2 \"&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;\">]>\n\
+                      <a x=\"&lol2;\"/>";
+        let e = parse(laughs).unwrap_err();
+        assert!(e.starts_with("line 2: a document type declaration"), "{e}");
+        // An entity no declaration defines, in a value: refused, not expanded.
+        let e = parse("<a>\n<b x=\"&lol;\"/></a>").unwrap_err();
+        assert!(e.starts_with("line 2:") && e.contains("lol"), "{e}");
     }
 }
