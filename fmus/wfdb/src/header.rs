@@ -85,7 +85,9 @@ impl Header {
                     .map_err(|_| err(n, format!("number of samples '{s}' is not an integer")))
             })
             .transpose()?;
-        let mut signals = Vec::with_capacity(n_signals);
+        // Reserved for the lines the text has, not the count it declares (a
+        // forged count of 10^18 was an allocation failure: the fuzz target).
+        let mut signals = Vec::with_capacity(n_signals.min(text.lines().count()));
         for _ in 0..n_signals {
             let (n, line) = lines.next().ok_or_else(|| {
                 WfdbError::new(
@@ -186,6 +188,23 @@ mod tests {
         )
         .unwrap();
         assert_eq!((h.signals[0].gain, h.signals[0].baseline), (1206.0, 2));
+    }
+
+    #[test]
+    fn a_forged_signal_count_is_an_error_not_an_allocation() {
+        // 10^18 signals declared (the fuzz target's find: reserving them
+        // aborted the process) and one signal line given.
+        let e = Header::parse(
+            "r 1000000000000000000 360\nr.dat 212 200 11 1024 0 0 0 MLII\n",
+            Path::new("r.hea"),
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().ends_with(
+                "the header declares 1000000000000000000 signals but has fewer signal lines"
+            ),
+            "{e}"
+        );
     }
 
     #[test]

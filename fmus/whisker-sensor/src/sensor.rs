@@ -244,6 +244,18 @@ impl Sensor {
         if v.len() != 7 {
             return Err(format!("{} sensor state values, expected 7", v.len()));
         }
+        // A state the dynamics reached stays within the stops' few mm and
+        // their rates; far beyond, or not finite, is a forged state whose
+        // next step would overflow to a NaN (found by the state fuzz target).
+        if let Some((i, x)) = v
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !x.is_finite() || x.abs() > STATE_LIMIT)
+        {
+            return Err(format!(
+                "sensor state value {i} is {x}, not a finite number within ±{STATE_LIMIT:e}"
+            ));
+        }
         self.lateral[0].set_state([v[0], v[1]]);
         self.lateral[1].set_state([v[2], v[3]]);
         self.normal.x = v[4];
@@ -267,3 +279,8 @@ fn stops(cfg: &SensorConfig, d: [f64; 3]) -> [f64; 3] {
 
 /// See [`stops`].
 pub const STOP_FACTOR: f64 = 10.0;
+
+/// The largest magnitude of a restored sensor state value (mm, mm/s): a
+/// billion times the stops' few mm, so any state the dynamics reach, and
+/// far below where a step overflows.
+pub const STATE_LIMIT: f64 = 1e9;

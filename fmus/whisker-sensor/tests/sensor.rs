@@ -335,3 +335,31 @@ fn seeded_noise_is_reproducible() {
     assert_eq!(run(3), run(3));
     assert_ne!(run(3), run(4));
 }
+
+/// A restored state with a value that is not finite or far beyond anything
+/// the dynamics reach (the state fuzz target's find: its next step
+/// overflowed to a NaN that panicked in the play operator's clamp) is
+/// refused, naming the value; the state as saved restores and steps.
+#[test]
+fn a_forged_state_is_refused_before_it_is_stepped() {
+    use whisker_sensor::sensor::STATE_LIMIT;
+    let mut s = Sensor::new(config(DESIGN_1, true, 0.03), [0.0; 3]).unwrap();
+    for _ in 0..10 {
+        s.step([1.0, -1.0, 2.0], H);
+    }
+    let (state, rng, reading) = (s.state(), s.rng_state(), s.reading().clone());
+    for (i, bad) in [
+        (0, f64::NAN),
+        (3, f64::INFINITY),
+        (6, 1e300),
+        (5, -2.0 * STATE_LIMIT),
+    ] {
+        let mut v = state.clone();
+        v[i] = bad;
+        let e = s.restore(&v, rng, reading.clone()).unwrap_err();
+        assert!(e.starts_with(&format!("sensor state value {i} is ")), "{e}");
+    }
+    s.restore(&state, rng, reading).unwrap();
+    s.step([1.0, -1.0, 2.0], H);
+    assert!(s.reading().position.iter().all(|p| p.is_finite()));
+}
