@@ -11,6 +11,19 @@ use fmi::fmi2::binding as b;
 
 use crate::fuzz::Target;
 
+/// This process's resident memory (KiB), from `/proc/self/status` (Linux).
+pub fn resident_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))?
+        .trim()
+        .trim_end_matches("kB")
+        .trim()
+        .parse()
+        .ok()
+}
+
 /// Steps per cycle, of 0.5 ms (the loop's control step).
 pub const STEPS: usize = 20;
 

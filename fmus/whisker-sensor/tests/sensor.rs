@@ -347,7 +347,7 @@ fn a_forged_state_is_refused_before_it_is_stepped() {
     for _ in 0..10 {
         s.step([1.0, -1.0, 2.0], H);
     }
-    let (state, rng, reading) = (s.state(), s.rng_state(), s.reading().clone());
+    let (state, rng, reading) = (s.state(), s.rng_state(), *s.reading());
     for (i, bad) in [
         (0, f64::NAN),
         (3, f64::INFINITY),
@@ -356,7 +356,7 @@ fn a_forged_state_is_refused_before_it_is_stepped() {
     ] {
         let mut v = state.clone();
         v[i] = bad;
-        let e = s.restore(&v, rng, reading.clone()).unwrap_err();
+        let e = s.restore(&v, rng, reading).unwrap_err();
         assert!(e.starts_with(&format!("sensor state value {i} is ")), "{e}");
     }
     s.restore(&state, rng, reading).unwrap();
