@@ -16,6 +16,7 @@ pub mod error;
 pub mod file_inputs;
 pub mod fmu_log;
 pub mod info;
+pub mod pacing;
 pub mod pack;
 pub mod parallel;
 pub mod parquet_results;

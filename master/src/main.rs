@@ -88,6 +88,17 @@ enum Command {
         /// Time each component's FMI calls against the master's own time
         #[arg(long)]
         profile: bool,
+        /// Pace the run to the wall clock: communication point n is due at
+        /// start + n·step/FACTOR on the monotonic clock (FACTOR 1, real time,
+        /// if not given); summary.json reports the steps' lateness
+        /// (percentiles, misses) and DIR/lateness.csv holds each one's
+        #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1")]
+        real_time: Option<f64>,
+        /// With --real-time, what a step that finishes after the next point
+        /// was due does: continue (catch up), skip (drop the deadlines
+        /// passed) or stop (the run, keeping its results)
+        #[arg(long, default_value = "continue", value_parser = ["continue", "skip", "stop"])]
+        overrun: String,
     },
     /// Run the Cartesian grid of the --set lists in parallel; writes DIR/sweep.csv
     Sweep {
@@ -153,6 +164,10 @@ enum Command {
         /// The caption below the chart (default: the results file)
         #[arg(long)]
         caption: Option<String>,
+        /// Draw the histogram of the one column --vars names (50 bins from 0
+        /// to its largest value; a .png), e.g. a paced run's lateness.csv
+        #[arg(long)]
+        histogram: bool,
     },
 }
 
@@ -233,6 +248,8 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             sets,
             out,
             profile,
+            real_time,
+            overrun,
         } => {
             let system = ssp::load(&common.system)?;
             let mut o = options(&common, &system, out.clone())?;
@@ -241,8 +258,40 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
                 .map(|s| Assignment::parse(s))
                 .collect::<Result<_, _>>()?;
             o.profile = profile;
+            o.real_time = real_time
+                .map(|factor| {
+                    Ok::<_, MasterError>(armc_master::pacing::RealTime {
+                        factor,
+                        overrun: overrun.parse().map_err(MasterError::system)?,
+                    })
+                })
+                .transpose()?;
             let outcome = armc_master::run(&system, &o);
             let s = &outcome.summary;
+            if let Some(r) = &s.real_time {
+                println!(
+                    "real time (factor {}, {:.1} µs a step): lateness p50 {:.1} µs, p99 {:.1}, \
+                     p99.9 {:.1}, max {:.1}; {} of {} steps missed (longest run {}); memory {}; {}",
+                    r.factor,
+                    r.period_us,
+                    r.lateness_us.p50,
+                    r.lateness_us.p99,
+                    r.lateness_us.p99_9,
+                    r.lateness_us.max,
+                    r.misses,
+                    r.steps,
+                    r.longest_miss_run,
+                    if r.memory_locked {
+                        "locked".to_string()
+                    } else {
+                        format!(
+                            "not locked ({})",
+                            r.memory_lock_error.as_deref().unwrap_or("?")
+                        )
+                    },
+                    r.scheduling
+                );
+            }
             match outcome.error {
                 Some(e) => {
                     eprintln!("armc run: {e}");
@@ -331,7 +380,32 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             x_label,
             y_label,
             caption,
+            histogram,
         } => {
+            if histogram {
+                let [var] = vars.as_slice() else {
+                    return Err(MasterError::system(
+                        "--histogram draws one column: give one in --vars",
+                    ));
+                };
+                if out.extension().is_none_or(|e| e != "png") {
+                    return Err(MasterError::system(format!(
+                        "--histogram writes a .png, not {}",
+                        out.display()
+                    )));
+                }
+                let values = plot::read_named(&results, std::slice::from_ref(var))?.remove(0);
+                let fig = plot::Figure {
+                    title: title.unwrap_or_else(|| format!("histogram of {var}")),
+                    x_label: x_label.unwrap_or_else(|| var.clone()),
+                    y_label: y_label.unwrap_or_else(|| "fraction of the samples".into()),
+                    legend: Vec::new(),
+                    caption: caption.unwrap_or_else(|| format!("from {}", results.display())),
+                };
+                plot::histogram(&out, &fig, &values, 50).map_err(MasterError::system)?;
+                println!("{}", out.display());
+                return Ok(ExitCode::SUCCESS);
+            }
             let opts = plot::PlotOptions {
                 x: Some(x),
                 title,

@@ -389,3 +389,43 @@ pub fn plot_figure(
     r.and_then(|()| fig.write_description(out))
         .map_err(|e| MasterError::system(format!("{}: {e}", out.display())))
 }
+
+/// The histogram of `values` in `bins` equal bins from 0 to their maximum,
+/// as a fraction of the samples per bin; `fig.legend` is empty (one kind of bar).
+pub fn histogram(out: &Path, fig: &Figure, values: &[f64], bins: usize) -> Result<(), String> {
+    register_font().map_err(|e| e.to_string())?;
+    let e = |x: &dyn std::fmt::Display| format!("{}: {x}", out.display());
+    let hi = values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0_f64, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let width = hi / bins as f64;
+    let mut counts = vec![0usize; bins];
+    for v in values.iter().filter(|v| v.is_finite()) {
+        counts[((v / width) as usize).min(bins - 1)] += 1;
+    }
+    let n = values.len().max(1) as f64;
+    let top = counts.iter().copied().max().unwrap_or(0) as f64 / n;
+    let root = BitMapBackend::new(out, (900, 520)).into_drawing_area();
+    let area = fig.frame(&root).map_err(|x| e(&x))?;
+    let mut chart = ChartBuilder::on(&area)
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..hi, 0.0..(top * 1.1).max(f64::MIN_POSITIVE))
+        .map_err(|x| e(&x))?;
+    draw_mesh(&mut chart, fig).map_err(|x| e(&x))?;
+    chart
+        .draw_series(counts.iter().enumerate().map(|(i, &c)| {
+            let x0 = i as f64 * width;
+            Rectangle::new(
+                [(x0, 0.0), (x0 + width, c as f64 / n)],
+                RGBColor(60, 110, 180).filled(),
+            )
+        }))
+        .map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    fig.write_description(out)
+}

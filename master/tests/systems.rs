@@ -684,3 +684,114 @@ fn a_failed_run_leaves_a_valid_parquet_file() {
         assert_eq!(bits(&x_pq[0]), bits(&x_csv[0]), "mode {mode}");
     }
 }
+
+/// `--real-time 10`: the feedback loop (100 steps of 0.01 s) paced at ten
+/// times real time lasts at least its 0.1 s of wall clock (pacing never runs
+/// early), gives bitwise the unpaced run's results, reports its lateness in
+/// summary.json and one row per step in lateness.csv, which `armc plot
+/// --histogram` draws.
+#[test]
+fn a_paced_run_keeps_the_clock_and_changes_no_result() {
+    use armc_master::pacing::{Overrun, RealTime};
+    let (paced, unpaced) = (out_dir("paced"), out_dir("unpaced"));
+    let mut o = RunOptions::new(&paced);
+    o.real_time = Some(RealTime {
+        factor: 10.0,
+        overrun: Overrun::Continue,
+    });
+    let started = std::time::Instant::now();
+    let outcome = run(&load(&system("feedback.ssd")).unwrap(), &o);
+    assert!(outcome.error.is_none(), "{:?}", outcome.error);
+    assert!(started.elapsed() >= std::time::Duration::from_millis(100));
+    assert!(
+        run(
+            &load(&system("feedback.ssd")).unwrap(),
+            &RunOptions::new(&unpaced)
+        )
+        .error
+        .is_none()
+    );
+    assert_eq!(
+        std::fs::read(paced.join("results.csv")).unwrap(),
+        std::fs::read(unpaced.join("results.csv")).unwrap()
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(paced.join("summary.json")).unwrap())
+            .unwrap();
+    let r = &summary["real_time"];
+    assert_eq!(
+        (r["factor"].as_f64(), r["steps"].as_u64()),
+        (Some(10.0), Some(100))
+    );
+    assert!(
+        (r["period_us"].as_f64().unwrap() - 1000.0).abs() < 1e-9,
+        "{r}"
+    );
+    let l = &r["lateness_us"];
+    let (p50, max) = (l["p50"].as_f64().unwrap(), l["max"].as_f64().unwrap());
+    assert!(0.0 <= p50 && p50 <= l["p99"].as_f64().unwrap() && l["p99_9"].as_f64().unwrap() <= max);
+    assert!(
+        r["misses"].as_u64().is_some() && r["scheduling"].as_str().is_some(),
+        "{r}"
+    );
+    assert!(
+        serde_json::from_str::<serde_json::Value>(
+            &std::fs::read_to_string(unpaced.join("summary.json")).unwrap()
+        )
+        .unwrap()
+        .get("real_time")
+        .is_none()
+    );
+    let lateness = std::fs::read_to_string(paced.join("lateness.csv")).unwrap();
+    assert_eq!(lateness.lines().next(), Some("step,lateness_us"));
+    assert_eq!(lateness.lines().count(), 101);
+    let png = paced.join("lateness.png");
+    let lateness_csv = paced.join("lateness.csv");
+    let out = armc(&[
+        "plot",
+        lateness_csv.to_str().unwrap(),
+        "--vars",
+        "lateness_us",
+        "--histogram",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+}
+
+/// `--real-time 1e6 --overrun stop`: 10 ns a step, which no machine keeps:
+/// the first step misses, the run stops naming its time and the miss, and
+/// the row before it is kept; through the CLI the exit status is 1.
+#[test]
+fn a_missed_deadline_under_overrun_stop_stops_the_run_and_keeps_the_results() {
+    let out = out_dir("overrun");
+    let ssd = system("feedback.ssd");
+    let o = armc(&[
+        "run",
+        ssd.to_str().unwrap(),
+        "--real-time",
+        "1e6",
+        "--overrun",
+        "stop",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("real time: the step from t = 0 s finished")
+            && err.contains("after t = 0.01 s was due (--overrun stop)"),
+        "{err}"
+    );
+    let (h, rows) = results(&out);
+    assert_eq!(column(&h, &rows, "time"), [0.0]);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["real_time"]["misses"], 1);
+    assert_eq!(summary["real_time"]["overrun"], "stop");
+}

@@ -29,6 +29,7 @@ use crate::component::{Component, LoadedFmu, load_fmu};
 use crate::error::MasterError;
 use crate::file_inputs;
 use crate::fmu_log;
+use crate::pacing::{LATENESS, Pacer, RealTimeReport};
 use crate::plan::{FileTarget, Plan};
 use crate::results::Recorder;
 use crate::ssp::SystemSpec;
@@ -77,6 +78,7 @@ fn run_here(system: &SystemSpec, opts: &RunOptions, shared: &Shared) -> Outcome 
         shared,
         &mut summary.components,
         &mut summary.units,
+        &mut summary.real_time,
     )
     .err();
     if shared.is_abandoned() {
@@ -168,6 +170,7 @@ fn run_inner(
     shared: &Shared,
     components_out: &mut Vec<ComponentSummary>,
     units: &mut std::collections::BTreeMap<String, String>,
+    real_time_out: &mut Option<RealTimeReport>,
 ) -> Result<(), MasterError> {
     fmu_log::install(true);
     std::fs::create_dir_all(&opts.out_dir)
@@ -280,6 +283,11 @@ fn run_inner(
         }
     }
 
+    let mut pacer = opts
+        .real_time
+        .map(|rt| Pacer::new(h, rt, n_steps))
+        .transpose()
+        .map_err(MasterError::system)?;
     let mut run = Run::new(components, plan, files);
     let result = simulate(
         &mut run,
@@ -292,7 +300,16 @@ fn run_inner(
         stop,
         n_steps,
         record_every,
+        pacer.as_mut(),
     );
+    // A paced run's report, failed or not, and each step's lateness.
+    let result = match (&pacer, opts.real_time) {
+        (Some(p), Some(rt)) => {
+            *real_time_out = Some(p.report(rt));
+            result.and(p.write_lateness(&opts.out_dir.join(LATENESS)))
+        }
+        _ => result,
+    };
     for (c, out) in run.components.iter().zip(components_out.iter_mut()) {
         if let Some(p) = c.profile() {
             out.fmi_time_s = Some(p.time.as_secs_f64());

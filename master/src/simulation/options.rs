@@ -72,6 +72,9 @@ pub struct RunOptions {
     /// Stop the run when one FMI call lasts longer than this (a hung FMU);
     /// the run then steps on a thread of its own (see [`crate::watchdog`]).
     pub call_time_limit: Option<Duration>,
+    /// Pace the run to the wall clock (see [`crate::pacing`]); unpaced by
+    /// default.
+    pub real_time: Option<crate::pacing::RealTime>,
 }
 
 impl RunOptions {
@@ -93,6 +96,7 @@ impl RunOptions {
             progress: false,
             instance_suffix: String::new(),
             call_time_limit: None,
+            real_time: None,
         }
     }
 }

@@ -10,6 +10,7 @@ use super::progress::Progress;
 use crate::component::{Component, to_fmi_int};
 use crate::error::MasterError;
 use crate::file_inputs::FileSignal;
+use crate::pacing::Pacer;
 use crate::plan::{Op, Plan, Source};
 use crate::ssp::SystemSpec;
 use crate::watchdog::Shared;
@@ -710,6 +711,7 @@ pub(super) fn simulate(
     stop: f64,
     n_steps: u64,
     record_every: u64,
+    mut pacer: Option<&mut Pacer>,
 ) -> Result<(), MasterError> {
     // Initialization: experiment, parameters and start values, then the
     // connections in dependency order inside Initialization mode.
@@ -806,11 +808,26 @@ pub(super) fn simulate(
         last: n_steps,
     };
     let mut rows = shared.rows();
+    // A paced run's clock starts at its first communication point.
+    if let Some(p) = pacer.as_deref_mut() {
+        p.restart();
+    }
+    // Before each point: wait until it is due; after each step: its lateness.
+    let wait = |pacer: &Option<&mut Pacer>, n: u64| {
+        if let Some(p) = pacer {
+            p.wait(n);
+        }
+    };
+    let finished = |pacer: &mut Option<&mut Pacer>, n: u64| match pacer {
+        Some(p) => p.finished(n).map_err(|m| m.error(t0, h)),
+        None => Ok(()),
+    };
     if !multi_rate && run.components.iter().all(Component::is_plain) {
         // Single-rate and plain: the same operations in their hot form.
         let (hot_points, hot_steps) = (Hot::compile(&step_ops), Hot::compile(&steps));
         for n in 0..=n_steps {
             let t = t0 + n as f64 * h;
+            wait(&pacer, n);
             run.hot_ops(&hot_points, &step_ops, &mut values, t, t)?;
             if schedule.due(n) {
                 rows.row(t, &run.published, recorded)?;
@@ -820,12 +837,14 @@ pub(super) fn simulate(
             }
             run.hot_ops(&hot_steps, &steps, &mut values, t, t + h)?;
             shared.set_steps(n + 1);
+            finished(&mut pacer, n)?;
             progress.tick(n);
         }
     } else if !multi_rate {
         // Single-rate: every operation at every step, no test of which are due.
         for n in 0..=n_steps {
             let t = t0 + n as f64 * h;
+            wait(&pacer, n);
             for op in &step_ops {
                 run.step_op(op, &mut values, t, t)?;
             }
@@ -840,11 +859,13 @@ pub(super) fn simulate(
                 run.step_op(op, &mut values, t, t_end)?;
             }
             shared.set_steps(n + 1);
+            finished(&mut pacer, n)?;
             progress.tick(n);
         }
     } else {
         for n in 0..=n_steps {
             let t = t0 + n as f64 * h;
+            wait(&pacer, n);
             for ((d, next), &m) in due.iter_mut().zip(&mut next_due).zip(&factors) {
                 *d = n == *next;
                 if *d {
@@ -877,6 +898,7 @@ pub(super) fn simulate(
                 }
             }
             shared.set_steps(n + 1);
+            finished(&mut pacer, n)?;
             progress.tick(n);
         }
     }

@@ -73,6 +73,10 @@ pub struct Summary {
     pub results: String,
     /// Why the run stopped early, if it did.
     pub error: Option<String>,
+    /// How well a paced run (`--real-time`) kept its deadlines; its steps'
+    /// lateness is in `lateness.csv` beside.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub real_time: Option<crate::pacing::RealTimeReport>,
 }
 
 /// A run's summary and, if it failed, why.
@@ -108,6 +112,7 @@ pub(super) fn base_summary(system: &SystemSpec, opts: &RunOptions) -> Summary {
             .display()
             .to_string(),
         error: None,
+        real_time: None,
     }
 }
 
