@@ -988,16 +988,19 @@ fn heart_sample_rate(sets: &[&String]) -> Result<f64, String> {
     {
         return parse(v);
     }
-    let md = armc_fmi2_xml::ModelDescription::parse(include_str!(
-        "../../modeldescriptions/HeartMotion.xml"
-    ))?;
-    let start = md
-        .variables
-        .iter()
-        .find(|v| v.name == NAME)
-        .and_then(|v| v.start.as_deref())
-        .ok_or_else(|| format!("HeartMotion's model description has no start value of {NAME}"))?;
-    parse(start)
+    // Read from the description once, not per case.
+    static START: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
+    let start = START.get_or_init(|| {
+        let md = armc_fmi2_xml::ModelDescription::parse(include_str!(
+            "../../modeldescriptions/HeartMotion.xml"
+        ))?;
+        md.variables
+            .iter()
+            .find(|v| v.name == NAME)
+            .and_then(|v| v.start.clone())
+            .ok_or_else(|| format!("HeartMotion's model description has no start value of {NAME}"))
+    });
+    parse(start.as_ref().map_err(Clone::clone)?)
 }
 
 /// A run's metrics over the 10 s and (unless quick) 56 s windows.

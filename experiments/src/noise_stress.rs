@@ -270,15 +270,15 @@ pub fn write_all(
     seed: u64,
     (kinds, snrs): (&[String], &[f64]),
 ) -> Result<Vec<PathBuf>, String> {
+    if let Some(bad) = snrs.iter().find(|s| !s.is_finite()) {
+        return Err(format!("SNR {bad} dB is not a finite number"));
+    }
     let mut dirs = Vec::new();
     for kind in kinds {
         let ki = KINDS
             .iter()
             .position(|k| k == kind)
             .ok_or_else(|| format!("noise kind '{kind}' is none of {}", KINDS.join(", ")))?;
-        if let Some(bad) = snrs.iter().find(|s| !s.is_finite()) {
-            return Err(format!("SNR {bad} dB is not a finite number"));
-        }
         for snr in snrs {
             dirs.push(out.join(format!("{kind}_{snr}dB")));
         }
