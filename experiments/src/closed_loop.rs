@@ -1980,12 +1980,49 @@ fn hz(f: Option<f64>) -> String {
     f.map_or("none of the runs".into(), |f| format!("{f} Hz"))
 }
 
+/// Whether `v` is within 1.5× of `thesis`.
+fn within_of(v: f64, thesis: f64) -> bool {
+    (1.0 / WITHIN..=WITHIN).contains(&(v / thesis))
+}
+
+/// The error against the data (mm) a buzz of `effort` N·mm would leave on
+/// top of the tracking `base` (the case's own 10 s figures), from each
+/// bounded buzzing bandwidth run of `law` (a 10 s error against the truth
+/// between [`TRACKS`] and [`DIVERGED`]): its buzz, sqrt(e² − e₀²) mm per
+/// sqrt(u² − u₀²) N·mm, scaled to sqrt(effort² − u₀²), added in quadrature
+/// to e₀. The least and most of them, and how many runs.
+fn buzz_error(
+    law: &str,
+    base: &Metrics,
+    effort: f64,
+    runs: &[(&Case, &Scored)],
+) -> Option<(f64, f64, usize)> {
+    let (e0, u0) = (base.measured_rms, base.effort);
+    let v: Vec<f64> = runs
+        .iter()
+        .filter(|(c, s)| {
+            c.table == "bandwidth"
+                && c.name.starts_with(law)
+                && (TRACKS..=DIVERGED).contains(&s.ten.rms)
+                && s.ten.effort > u0
+        })
+        .map(|(_, s)| {
+            let per = (s.ten.measured_rms.powi(2) - e0 * e0).max(0.0).sqrt()
+                / (s.ten.effort.powi(2) - u0 * u0).sqrt();
+            (e0 * e0 + (per * per) * (effort * effort - u0 * u0).max(0.0)).sqrt()
+        })
+        .collect();
+    let lo = v.iter().copied().reduce(f64::min)?;
+    let hi = v.iter().copied().reduce(f64::max)?;
+    Some((lo, hi, v.len()))
+}
+
 /// What the runs measure about a figure of ours that is outside 1.5× of the
 /// thesis's: "measured" where a run shows the cause and comes within 1.5×,
 /// otherwise "unexplained" with what was measured.
 fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> String {
     let find = |name: &str| runs.iter().find(|(c, _)| c.name == name).map(|(_, s)| *s);
-    let within = |v: f64| (1.0 / WITHIN..=WITHIN).contains(&(v / f.thesis));
+    let within = |v: f64| within_of(v, f.thesis);
     let verdict = |v: &[f64]| {
         if v.iter().any(|&v| within(v)) {
             "explained"
@@ -2079,6 +2116,30 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
                 m.sample_rms / f.thesis
             ));
         }
+        // Data set (a) beside (c): the thesis's estimators did no better on
+        // its offline-filtered data than on its online-filtered data, ours do
+        // (the zero-phase filter hands them a past cycle without the online
+        // filter's group delay): the same estimator on (c).
+        if c.table == "5.2"
+            && k_of(&c.name).is_some_and(|k| k > 0)
+            && let Some((oc, os)) = runs
+                .iter()
+                .find(|(o, _)| o.name == c.name.trim_end_matches(data_set_suffix("5.2")))
+            && let Some(g) = figures_of(oc, os).into_iter().find(|g| g.label == f.label)
+            && f.thesis >= g.thesis
+        {
+            found.push(g.data);
+            parts.push(format!(
+                "the thesis's offline filtering did not help its estimator (its figure here is no \
+                 lower than its online-filtered Table 5.4's, {:.3}), ours gains from it ({:.2}× \
+                 of ours on Table 5.4's data); ours as the thesis's did, online-filtered as in \
+                 Table 5.4: {:.3} ({:.2}×)",
+                g.thesis,
+                f.data / g.data,
+                g.data,
+                g.data / f.thesis
+            ));
+        }
         if !parts.is_empty() {
             return format!("{}: {}", verdict(&found), parts.join("; "));
         }
@@ -2112,13 +2173,36 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
         };
         let [shipped, rigid, k4, k8] =
             [SHIPPED, RIGID_BODY, LOOP_4KHZ, LOOP_8KHZ].map(|name| edge(law, name, runs));
+        let mut verdict = verdict(&[ms.ten.effort]).to_string();
+        // A.4: the thesis's pole placement, tuned, buzzed; its PD's buzzing
+        // "was reduced to an insignificant noise".
+        let buzz = if verdict == "unexplained"
+            && law == "pole placement"
+            && let Some(rms10) = c.thesis.rms10
+            && let Some((lo, hi, n)) = buzz_error(law, &s.ten, f.thesis, runs)
+        {
+            if within_of(lo, rms10) && within_of(hi, rms10) {
+                verdict = "explained".into();
+            }
+            format!(
+                " The thesis's pole placement, tuned, had \"a high disturbing buzzing in the motors\" \
+                 (A.4); ours buzzes only past its edge: scaled to the thesis's {:.1} N·mm, the \
+                 buzz of each of our {n} bounded buzzing runs (10 s error {TRACKS}-{DIVERGED} mm), \
+                 added to our tracking, would leave {lo:.3}-{hi:.3} mm against the data, the \
+                 thesis's {rms10:.3} ({:.2}-{:.2}×)",
+                f.thesis,
+                lo / rms10,
+                hi / rms10
+            )
+        } else {
+            String::new()
+        };
         return format!(
-            "{}: a loop that tracks the noise-free reference well spends {lo:.1} N·mm or a little \
+            "{verdict}: a loop that tracks the noise-free reference well spends {lo:.1} N·mm or a little \
              more whatever its law (what following the heart through B.1-B.3 costs; {hi:.1} at \
              most, near a stability edge); more is buzzing on the data's noise at the edge: at \
              most {:.1} N·mm ({}), with {:.3} mm of error ({:.2}× the thesis's). {law} tracks up \
-             to {} as shipped, {} on the rigid-body plant, {} at 4 kHz, {} at 8 kHz: {}",
-            verdict(&[ms.ten.effort]),
+             to {} as shipped, {} on the rigid-body plant, {} at 4 kHz, {} at 8 kHz: {}.{}",
             ms.ten.effort,
             mc.name,
             ms.ten.rms,
@@ -2133,7 +2217,8 @@ fn explain(c: &Case, s: &Scored, f: &Figure, runs: &[(&Case, &Scored)]) -> Strin
             } else {
                 "the structural modes of B.1-B.3 bound it, and our design does not hold at the \
                  faster rates"
-            }
+            },
+            buzz
         );
     }
     if f.label.starts_with("effort")
@@ -2344,5 +2429,82 @@ mod tests {
             assert!(why.starts_with(verdict), "{without}: {why}");
             assert_eq!(why.contains("lies between"), without < f.thesis, "{why}");
         }
+    }
+
+    #[test]
+    fn a_buzz_scaled_to_the_thesiss_effort_leaves_the_error_of_its_runs() {
+        // Analytic: tracking e₀ = 0.3 mm at u₀ = 10 N·mm; a buzzing run at
+        // 0.5 mm and sqrt(10² + 100²) N·mm carries 0.4 mm per 100 N·mm of
+        // buzz, so 300 N·mm of it on top of the tracking (sqrt(300² − 10²) of
+        // buzz) leaves sqrt(0.3² + (0.004·sqrt(300² − 10²))²) mm.
+        let o = Cli::parse_from(["closed-loop", "--out", "/tmp/armc-explain"]).o;
+        let run = cases(&o)
+            .into_iter()
+            .find(|c| c.table == "bandwidth" && c.name.starts_with("pole placement"))
+            .unwrap();
+        let ten = |rms: f64, measured_rms: f64, effort: f64| Scored {
+            ten: Metrics {
+                rms,
+                measured_rms,
+                effort,
+                ..Metrics::default()
+            },
+            all: None,
+            wall: 0.0,
+            real_time_factor: 0.0,
+        };
+        let base = ten(0.25, 0.3, 10.0).ten;
+        let buzzing = ten(1.5, 0.5, (10.0f64.powi(2) + 100.0f64.powi(2)).sqrt());
+        let (lo, hi, n) = buzz_error("pole placement", &base, 300.0, &[(&run, &buzzing)]).unwrap();
+        let expected = (0.09 + (0.004f64 * (300.0f64.powi(2) - 100.0).sqrt()).powi(2)).sqrt();
+        assert_eq!(n, 1);
+        assert!(
+            (lo - expected).abs() < 1e-12 && lo == hi,
+            "{lo} {hi} {expected}"
+        );
+        // A run that tracks (below 1 mm against the truth) or diverges (above
+        // 5 mm) is no bounded buzz, and another law's runs do not count.
+        for other in [ten(0.9, 0.5, 100.0), ten(6.0, 0.5, 100.0)] {
+            assert!(buzz_error("pole placement", &base, 300.0, &[(&run, &other)]).is_none());
+        }
+        assert!(buzz_error("PD", &base, 300.0, &[(&run, &buzzing)]).is_none());
+    }
+
+    #[test]
+    fn data_set_a_is_beside_data_set_c_where_the_thesiss_offline_filter_did_not_help() {
+        // Table 5.2's constant-period RMS at 56 s (0.726) is no lower than
+        // Table 5.4's (0.656): ours on (c)'s data explains the row when it is
+        // within 1.5× of 0.726, and is not used when the thesis's (a) figure
+        // is the lower one.
+        let o = Cli::parse_from(["closed-loop", "--out", "/tmp/armc-explain"]).o;
+        let all = cases(&o);
+        let pick = |name: &str| all.iter().find(|c| c.name == name).unwrap().clone();
+        let a = pick("RHMPC, constant period (4.1)-(4.3), data set (a)");
+        let mut c = pick("RHMPC, constant period (4.1)-(4.3)");
+        let score = |measured_rms: f64| Scored {
+            ten: Metrics::default(),
+            all: Some(Metrics {
+                measured_rms,
+                ..Metrics::default()
+            }),
+            wall: 0.0,
+            real_time_factor: 0.0,
+        };
+        let f = Figure {
+            label: "RMS 56 s",
+            thesis: 0.726,
+            truth: 0.24,
+            data: 0.338,
+        };
+        let (sa, sc) = (score(0.338), score(0.6));
+        let why = explain(&a, &sa, &f, &[(&a, &sa), (&c, &sc)]);
+        assert!(why.starts_with("explained: "), "{why}");
+        assert!(why.contains("0.600 (0.83×)"), "{why}");
+        let far = score(0.3);
+        let why = explain(&a, &sa, &f, &[(&a, &sa), (&c, &far)]);
+        assert!(why.starts_with("unexplained"), "{why}");
+        c.thesis.rms56 = Some(0.8);
+        let why = explain(&a, &sa, &f, &[(&a, &sa), (&c, &sc)]);
+        assert!(!why.contains("online-filtered"), "{why}");
     }
 }
