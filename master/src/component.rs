@@ -1,8 +1,8 @@
 //! A component: an FMU unpacked ([`crate::unpack`]) and imported by the fmi
-//! crate, and one Co-Simulation instance of it. Every FMI call goes through
-//! [`Component::call`], which names the component, the call and the
-//! simulation time when it fails, adds what the FMU logged, and, when
-//! profiling, times it.
+//! crate, and one Co-Simulation instance of it, or a device in its place
+//! ([`crate::device`]). Every FMI call goes through [`Component::call`],
+//! which names the component, the call and the simulation time when it
+//! fails, adds what the FMU logged, and, when profiling, times it.
 
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
@@ -15,17 +15,21 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 
+use crate::device::{Device, DeviceReport};
 use crate::error::MasterError;
 use crate::fmu_log;
+use crate::ssp::DeviceSpec;
 use crate::watchdog::Watch;
 
-/// An unpacked FMU and its model description.
+/// An unpacked FMU and its model description (or a device's connectors as
+/// one, [`crate::device::description`]).
 #[derive(Debug)]
 pub struct LoadedFmu {
     /// The fmi crate's import; it owns the unpacked directory, so it must
     /// outlive every instance (NOTES section 3). Its model description holds
     /// only what it instantiates from (see `import_header`): read `md`.
-    pub import: Fmi2Import,
+    /// None for a device.
+    pub import: Option<Fmi2Import>,
     /// The description, read without our layer's conventions.
     pub md: ModelDescription,
     /// The `.fmu` file.
@@ -36,6 +40,26 @@ pub struct LoadedFmu {
 }
 
 impl LoadedFmu {
+    /// A device's connectors, as the variables of a description.
+    pub fn device(name: &str, spec: &DeviceSpec) -> LoadedFmu {
+        LoadedFmu::of(
+            None,
+            crate::device::description(name, spec),
+            format!("udp://{}", spec.address).into(),
+        )
+    }
+
+    fn of(import: Option<Fmi2Import>, md: ModelDescription, path: PathBuf) -> LoadedFmu {
+        let mut by_name: Vec<usize> = (0..md.variables.len()).collect();
+        by_name.sort_by(|a, b| md.variables[*a].name.cmp(&md.variables[*b].name));
+        LoadedFmu {
+            import,
+            md,
+            path,
+            by_name,
+        }
+    }
+
     /// The variable named `name` (the first in document order, as
     /// [`ModelDescription::variable`]: the sort is stable).
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
@@ -64,14 +88,7 @@ pub fn load_fmu(path: &Path, component: &str) -> Result<LoadedFmu, MasterError> 
         .map_err(|e| fail(format!("modelDescription.xml: {e}")))?;
     let import = Fmi2Import::new(unpacked.dir, &import_header(&md))
         .map_err(|e| fail(format!("cannot load: {e}")))?;
-    let mut by_name: Vec<usize> = (0..md.variables.len()).collect();
-    by_name.sort_by(|a, b| md.variables[*a].name.cmp(&md.variables[*b].name));
-    Ok(LoadedFmu {
-        import,
-        md,
-        path: path.to_owned(),
-        by_name,
-    })
+    Ok(LoadedFmu::of(Some(import), md, path.to_owned()))
 }
 
 /// The part of a description the fmi crate's import reads: it instantiates
@@ -107,7 +124,7 @@ pub struct Component {
     pub instance_name: String,
     // Declared before `fmu`: fields drop in order, so the instance is freed
     // before the import deletes its unpacked directory.
-    inst: InstanceCS,
+    inst: Inner,
     /// The FMU.
     pub fmu: Rc<LoadedFmu>,
     /// Communicates every `step_factor` base steps.
@@ -126,7 +143,46 @@ pub struct Component {
     plain: bool,
 }
 
+/// What a component runs: an FMU's instance or a device. The instance stays
+/// inline (the stepping loop calls it with no pointer to follow; there is
+/// one per component), the device is boxed.
+#[allow(clippy::large_enum_variant)]
+enum Inner {
+    Fmu(InstanceCS),
+    Device(Box<Device>),
+}
+
 impl Component {
+    /// Connects the device of `spec` as component `name`.
+    pub fn device(
+        name: &str,
+        spec: &DeviceSpec,
+        fmu: Rc<LoadedFmu>,
+        step_factor: u64,
+    ) -> Result<Component, MasterError> {
+        let d = Device::connect(spec).map_err(|e| MasterError::component(name, e))?;
+        Ok(Component {
+            name: name.to_owned(),
+            instance_name: name.to_owned(),
+            inst: Inner::Device(Box::new(d)),
+            fmu,
+            step_factor,
+            profile: None,
+            fatal: false,
+            watch: None,
+            ints: Vec::new(),
+            plain: false,
+        })
+    }
+
+    /// A device's exchanges so far (None for an FMU).
+    pub fn device_report(&self) -> Option<DeviceReport> {
+        match &self.inst {
+            Inner::Device(d) => Some(d.report()),
+            Inner::Fmu(_) => None,
+        }
+    }
+
     /// Instantiates `fmu` as component `name`.
     pub fn new(
         name: &str,
@@ -135,8 +191,10 @@ impl Component {
         step_factor: u64,
         profile: bool,
     ) -> Result<Component, MasterError> {
-        let inst = fmu
-            .import
+        let import = fmu.import.as_ref().ok_or_else(|| {
+            MasterError::component(name, "a device is connected, not instantiated")
+        })?;
+        let inst = import
             .instantiate_cs(instance_name, false, true)
             .map_err(|e| {
                 let said = fmu_log::take(instance_name);
@@ -150,7 +208,7 @@ impl Component {
         Ok(Component {
             name: name.to_owned(),
             instance_name: instance_name.to_owned(),
-            inst,
+            inst: Inner::Fmu(inst),
             fmu,
             step_factor,
             profile: profile.then(Profile::default),
@@ -166,10 +224,13 @@ impl Component {
         self.profile
     }
 
-    /// Marks every call of this component, the `index`-th of its system, on `watch`.
+    /// Marks every call of this component, the `index`-th of its system, on
+    /// `watch` (a device has its own timeout).
     pub fn set_watch(&mut self, watch: Arc<Watch>, index: usize) {
-        self.watch = Some((watch, index));
-        self.plain = false;
+        if matches!(self.inst, Inner::Fmu(_)) {
+            self.watch = Some((watch, index));
+            self.plain = false;
+        }
     }
 
     /// Drops the component without calling its FMU again: the instance is not
@@ -187,9 +248,17 @@ impl Component {
         t: f64,
         f: impl FnOnce(&mut InstanceCS) -> Result<T, Fmi2Error>,
     ) -> Result<T, MasterError> {
+        let Inner::Fmu(inst) = &mut self.inst else {
+            return Err(MasterError::fmi(
+                &self.name,
+                call,
+                t,
+                "a device takes no FMI call",
+            ));
+        };
         if self.plain {
             // The stepping loop's path: the call and its status, nothing else.
-            return match f(&mut self.inst) {
+            return match f(inst) {
                 Ok(v) => Ok(v),
                 Err(e) => Err(self.failed(call, t, e)),
             };
@@ -198,7 +267,7 @@ impl Component {
             w.enter(*i, call, t);
         }
         let start = self.profile.map(|_| Instant::now());
-        let r = f(&mut self.inst);
+        let r = f(inst);
         if let (Some(p), Some(s)) = (self.profile.as_mut(), start) {
             p.time += s.elapsed();
             p.calls += 1;
@@ -209,7 +278,7 @@ impl Component {
         r.map_err(|e| self.failed(call, t, e))
     }
 
-    /// Neither watched nor profiled: the stepping loop may call
+    /// An FMU neither watched nor profiled: the stepping loop may call
     /// [`Component::instance`] directly.
     pub(crate) fn is_plain(&self) -> bool {
         self.plain
@@ -219,7 +288,58 @@ impl Component {
     /// [`Component::is_plain`]); it names a failure with [`Component::failed`].
     #[inline(always)]
     pub(crate) fn instance(&mut self) -> &mut InstanceCS {
-        &mut self.inst
+        match &mut self.inst {
+            Inner::Fmu(i) => i,
+            Inner::Device(_) => unreachable!("a device is never plain"),
+        }
+    }
+
+    /// A device's failure in `call` at `t`.
+    fn device_failed(&self, call: &str, t: f64, e: String) -> MasterError {
+        MasterError::fmi(
+            &self.name,
+            call,
+            t,
+            format!("device {}: {e}", self.fmu.path.display()),
+        )
+    }
+
+    /// `fmi2SetupExperiment` (nothing for a device).
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        t0: f64,
+        stop: f64,
+    ) -> Result<(), MasterError> {
+        if matches!(self.inst, Inner::Device(_)) {
+            return Ok(());
+        }
+        self.call("fmi2SetupExperiment", t0, |i| {
+            i.setup_experiment(tolerance, t0, Some(stop)).map(drop)
+        })
+    }
+
+    /// `fmi2EnterInitializationMode`; a device starts its run here (a step
+    /// of 0 at `t0`, which returns its initial outputs).
+    pub fn enter_initialization_mode(&mut self, t0: f64) -> Result<(), MasterError> {
+        if let Inner::Device(d) = &mut self.inst {
+            return d
+                .exchange(t0, 0.0)
+                .map_err(|e| self.device_failed("start of the run (step 0)", t0, e));
+        }
+        self.call("fmi2EnterInitializationMode", t0, |i| {
+            Common::enter_initialization_mode(i).map(drop)
+        })
+    }
+
+    /// `fmi2ExitInitializationMode` (nothing for a device).
+    pub fn exit_initialization_mode(&mut self, t0: f64) -> Result<(), MasterError> {
+        if matches!(self.inst, Inner::Device(_)) {
+            return Ok(());
+        }
+        self.call("fmi2ExitInitializationMode", t0, |i| {
+            Common::exit_initialization_mode(i).map(drop)
+        })
     }
 
     /// The error of a failed `call` at `t`, with what the FMU logged.
@@ -282,7 +402,7 @@ impl Component {
         match v.var_type {
             VarType::Real => {
                 let x: f64 = text.trim().parse().map_err(|_| bad("a number"))?;
-                self.call("fmi2SetReal", t, |i| i.set_real(&vr, &[x]).map(drop))
+                self.set_reals(&vr, &[x], t)
             }
             VarType::Integer => {
                 let x: i32 = text.trim().parse().map_err(|_| bad("a 32-bit integer"))?;
@@ -307,10 +427,15 @@ impl Component {
     /// and unprofiled, the FMU is called with no closure in between.
     #[inline(always)]
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64], t: f64) -> Result<(), MasterError> {
+        if let Inner::Device(d) = &mut self.inst {
+            return d
+                .set(vrs, values)
+                .map_err(|e| self.device_failed("set inputs", t, e));
+        }
         if !self.plain {
             return self.call("fmi2SetReal", t, |i| i.set_real(vrs, values).map(drop));
         }
-        match self.inst.set_real(vrs, values) {
+        match self.instance().set_real(vrs, values) {
             Ok(_) => Ok(()),
             Err(e) => Err(self.failed("fmi2SetReal", t, e)),
         }
@@ -319,10 +444,15 @@ impl Component {
     /// Gets Real outputs into `out` (same length as `vrs`).
     #[inline(always)]
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), MasterError> {
+        if let Inner::Device(d) = &self.inst {
+            return d
+                .get(vrs, out)
+                .map_err(|e| self.device_failed("get outputs", t, e));
+        }
         if !self.plain {
             return self.call("fmi2GetReal", t, |i| i.get_real(vrs, out).map(drop));
         }
-        match self.inst.get_real(vrs, out) {
+        match self.instance().get_real(vrs, out) {
             Ok(_) => Ok(()),
             Err(e) => Err(self.failed("fmi2GetReal", t, e)),
         }
@@ -331,10 +461,15 @@ impl Component {
     /// Steps from `t` by `h`.
     #[inline(always)]
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), MasterError> {
+        if let Inner::Device(d) = &mut self.inst {
+            return d
+                .exchange(t, h)
+                .map_err(|e| self.device_failed("step", t, e));
+        }
         if !self.plain {
             return self.call("fmi2DoStep", t, |i| i.do_step(t, h, true).map(drop));
         }
-        match self.inst.do_step(t, h, true) {
+        match self.instance().do_step(t, h, true) {
             Ok(_) => Ok(()),
             Err(e) => Err(self.failed("fmi2DoStep", t, e)),
         }
@@ -405,6 +540,10 @@ impl Component {
 
     /// Terminates the instance (at the end of a run).
     pub fn terminate(&mut self, t: f64) -> Result<(), MasterError> {
+        if let Inner::Device(d) = &mut self.inst {
+            d.end(t);
+            return Ok(());
+        }
         self.call("fmi2Terminate", t, |i| Common::terminate(i).map(drop))
     }
 }

@@ -6,12 +6,14 @@
 //! crate, stepping is fixed-step Gauss-Seidel in direct-feedthrough order
 //! (or Jacobi), multi-rate by per-component step factors, and every failure
 //! names the component, the FMI call and the simulation time, keeping the
-//! results written so far.
+//! results written so far. A component may also be a device, not an FMU:
+//! just connectors, exchanged over UDP each step ([`device`]).
 
 pub mod build_info;
 pub mod cli_reference;
 pub mod component;
 pub mod cross_check;
+pub mod device;
 pub mod error;
 pub mod file_inputs;
 pub mod fmu_log;

@@ -99,6 +99,10 @@ enum Command {
         /// passed) or stop (the run, keeping its results)
         #[arg(long, default_value = "continue", value_parser = ["continue", "skip", "stop"])]
         overrun: String,
+        /// Point a device component at another address than its source's:
+        /// component=host:port (repeatable)
+        #[arg(long = "device", value_name = "C=HOST:PORT")]
+        devices: Vec<String>,
     },
     /// Run the Cartesian grid of the --set lists in parallel; writes DIR/sweep.csv
     Sweep {
@@ -250,8 +254,15 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             profile,
             real_time,
             overrun,
+            devices,
         } => {
-            let system = ssp::load(&common.system)?;
+            let mut system = ssp::load(&common.system)?;
+            for d in &devices {
+                let (name, address) = d.split_once('=').ok_or_else(|| {
+                    MasterError::system(format!("--device {d}: expected component=host:port"))
+                })?;
+                system.set_device_address(name, address)?;
+            }
             let mut o = options(&common, &system, out.clone())?;
             o.sets = qualify(&system, &sets)
                 .iter()
@@ -268,6 +279,28 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
                 .transpose()?;
             let outcome = armc_master::run(&system, &o);
             let s = &outcome.summary;
+            for c in &s.components {
+                if let Some(d) = &c.device {
+                    println!(
+                        "device {} (udp://{}): {} requests, {} replies; {} timeouts ({} held), \
+                         {} late, {} lost, {} out of order, {} duplicates, {} foreign; round trip \
+                         mean {:.1} µs, max {:.1}",
+                        c.name,
+                        d.address,
+                        d.requests,
+                        d.replies,
+                        d.timeouts,
+                        d.held,
+                        d.late,
+                        d.lost,
+                        d.out_of_order,
+                        d.duplicates,
+                        d.foreign,
+                        d.round_trip_mean_s * 1e6,
+                        d.round_trip_max_s * 1e6
+                    );
+                }
+            }
             if let Some(r) = &s.real_time {
                 println!(
                     "real time (factor {}, {:.1} µs a step): lateness p50 {:.1} µs, p99 {:.1}, \

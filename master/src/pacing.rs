@@ -18,6 +18,7 @@
 
 use std::time::{Duration, Instant};
 
+use armc_device_protocol::process::ProcessSetup;
 use serde::Serialize;
 
 use crate::error::MasterError;
@@ -63,11 +64,6 @@ pub struct RealTime {
 /// The spin before a deadline: sleeping wakes up to about this late on a
 /// loaded Linux machine, so the last stretch is spent polling the clock.
 const SPIN: Duration = Duration::from_micros(200);
-
-/// The `SCHED_FIFO` priority asked for: above every normal thread, below
-/// the kernel's own real-time threads (which run at 50 and 99).
-#[cfg(target_os = "linux")]
-const FIFO_PRIORITY: i32 = 40;
 
 /// A missed deadline under [`Overrun::Stop`]: the step from point `n`
 /// finished `late` after point n + 1 was due.
@@ -285,48 +281,6 @@ pub struct RealTimeReport {
     /// The scheduling policy the process runs under, and why not
     /// `SCHED_FIFO` if it was refused.
     pub scheduling: String,
-}
-
-/// What the process got from the system before pacing.
-#[derive(Clone, Debug)]
-struct ProcessSetup {
-    memory_locked: Result<(), String>,
-    scheduling: String,
-}
-
-impl ProcessSetup {
-    #[cfg(target_os = "linux")]
-    fn ask() -> ProcessSetup {
-        let errno = || std::io::Error::last_os_error().to_string();
-        // SAFETY: plain system calls on this process, no pointers kept.
-        let memory_locked = if unsafe { libc::mlockall(libc::MCL_CURRENT | libc::MCL_FUTURE) } == 0
-        {
-            Ok(())
-        } else {
-            Err(format!("mlockall refused: {}", errno()))
-        };
-        let param = libc::sched_param {
-            sched_priority: FIFO_PRIORITY,
-        };
-        // SAFETY: `param` lives across the call.
-        let scheduling = if unsafe { libc::sched_setscheduler(0, libc::SCHED_FIFO, &param) } == 0 {
-            format!("SCHED_FIFO, priority {FIFO_PRIORITY}")
-        } else {
-            format!("SCHED_OTHER (SCHED_FIFO refused: {})", errno())
-        };
-        ProcessSetup {
-            memory_locked,
-            scheduling,
-        }
-    }
-
-    #[cfg(not(target_os = "linux"))]
-    fn ask() -> ProcessSetup {
-        ProcessSetup {
-            memory_locked: Err("not asked: mlockall is Linux's here".into()),
-            scheduling: "the system's default (SCHED_FIFO is asked for on Linux only)".into(),
-        }
-    }
 }
 
 #[cfg(test)]

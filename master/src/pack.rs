@@ -65,7 +65,8 @@ pub fn pack(system: &Path, out: &Path) -> Result<Packed, MasterError> {
         let Some(source) = e.attr("source") else {
             continue;
         };
-        if renamed.contains_key(source) {
+        // A device's address is no file to pack.
+        if renamed.contains_key(source) || source.starts_with("udp://") {
             continue;
         }
         let relative = source.strip_prefix("file:").unwrap_or(source);

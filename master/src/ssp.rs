@@ -27,6 +27,8 @@ use crate::error::MasterError;
 
 /// Our annotation type.
 pub const ARMC_ANNOTATION: &str = "org.armc-fmi";
+/// The SSD component type of a device ([`DeviceSpec`]).
+pub const DEVICE_TYPE: &str = "application/x-armc-device";
 /// OMSimulator's annotation type.
 pub const OMS_ANNOTATION: &str = "org.openmodelica";
 /// libcosim's (the Open Simulation Platform's) annotation type.
@@ -41,13 +43,47 @@ pub struct ParameterValue {
     pub value: String,
 }
 
+/// What a device does when a step's reply does not come in time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OnTimeout {
+    /// Stop the run, naming the component, the step and the time.
+    Stop,
+    /// Keep its last outputs and go on (counted in the summary).
+    Hold,
+}
+
+/// A component that is a device, not an FMU: `type="application/x-armc-device"`,
+/// `source="udp://host:port"`, its Real connectors in order (the inputs and
+/// the outputs of each datagram, [`armc_device_protocol`]) and, optionally,
+/// `<armc:Device timeout="s" onTimeout="stop|hold"/>` in an `org.armc-fmi`
+/// annotation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeviceSpec {
+    /// `host:port`.
+    pub address: String,
+    /// Input connectors, in document order.
+    pub inputs: Vec<String>,
+    /// Output connectors, in document order.
+    pub outputs: Vec<String>,
+    /// How long a step waits for its reply (s).
+    pub timeout: f64,
+    /// What a step whose reply does not come does.
+    pub on_timeout: OnTimeout,
+}
+
+/// A device's step timeout when its annotation gives none (s).
+pub const DEVICE_TIMEOUT: f64 = 0.1;
+
 /// One `<ssd:Component>`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ComponentSpec {
     /// The component (instance) name.
     pub name: String,
-    /// The FMU, resolved against the system's directory.
+    /// The FMU, resolved against the system's directory (a device's
+    /// `udp://` source as written).
     pub source: PathBuf,
+    /// A device in place of an FMU.
+    pub device: Option<DeviceSpec>,
     /// Communicates every `step_factor` base steps.
     pub step_factor: u64,
     /// Parameter bindings, in order: (variable name, value).
@@ -86,6 +122,28 @@ pub struct SystemSpec {
     pub step: Option<f64>,
     /// An unpacked `.ssp`, kept as long as the system is.
     _unpacked: Option<Arc<tempfile::TempDir>>,
+}
+
+impl SystemSpec {
+    /// Points the device component `name` at `address` (`host:port`), in
+    /// place of its `source`.
+    pub fn set_device_address(&mut self, name: &str, address: &str) -> Result<(), MasterError> {
+        let c = self
+            .components
+            .iter_mut()
+            .find(|c| c.name == name)
+            .ok_or_else(|| {
+                MasterError::system(format!("--device {name}: no component '{name}'"))
+            })?;
+        let d = c.device.as_mut().ok_or_else(|| {
+            MasterError::system(format!(
+                "--device {name}: component '{name}' is an FMU, not a device"
+            ))
+        })?;
+        d.address = address.to_owned();
+        c.source = PathBuf::from(format!("udp://{address}"));
+        Ok(())
+    }
 }
 
 fn sys_err(path: &Path, message: impl Into<String>) -> MasterError {
@@ -145,6 +203,7 @@ pub fn single_fmu(path: &Path) -> Result<SystemSpec, MasterError> {
         components: vec![ComponentSpec {
             name: md.model_name.clone(),
             source: path.to_owned(),
+            device: None,
             step_factor: 1,
             parameters: Vec::new(),
         }],
@@ -364,11 +423,13 @@ fn read_component(
         .to_owned();
     if let Some(t) = el.attr("type")
         && t != "application/x-fmu-sharedlibrary"
+        && t != DEVICE_TYPE
     {
         return Err(sys_err(
             ssd,
             format!(
-                "line {}: component '{name}' has type '{t}'; only FMUs are supported",
+                "line {}: component '{name}' has type '{t}'; only FMUs \
+                 (application/x-fmu-sharedlibrary) and devices ({DEVICE_TYPE}) are supported",
                 el.line()
             ),
         ));
@@ -379,7 +440,16 @@ fn read_component(
             format!("line {}: component '{name}' lacks a source", el.line()),
         )
     })?;
-    let source = base.join(source.strip_prefix("file:").unwrap_or(source));
+    let device = if el.attr("type") == Some(DEVICE_TYPE) {
+        Some(read_device(el, &name, source, ssd)?)
+    } else {
+        None
+    };
+    let source = if device.is_some() {
+        PathBuf::from(source)
+    } else {
+        base.join(source.strip_prefix("file:").unwrap_or(source))
+    };
     let mut step_factor = 1;
     for a in annotations(el, ARMC_ANNOTATION) {
         for c in a.descendants_local("Component") {
@@ -426,11 +496,111 @@ fn read_component(
     {
         parameters.extend(read_binding(b, base, ssd)?);
     }
+    if device.is_some() && !parameters.is_empty() {
+        return Err(sys_err(
+            ssd,
+            format!(
+                "line {}: component '{name}' is a device: it has no parameters here (set them \
+                 on the device)",
+                el.line()
+            ),
+        ));
+    }
     Ok(ComponentSpec {
         name,
         source,
+        device,
         step_factor,
         parameters,
+    })
+}
+
+/// A device component's address, connectors and timeout.
+fn read_device(
+    el: Element,
+    name: &str,
+    source: &str,
+    ssd: &Path,
+) -> Result<DeviceSpec, MasterError> {
+    let at = |line: usize, m: String| sys_err(ssd, format!("line {line}: device '{name}': {m}"));
+    let address = source
+        .strip_prefix("udp://")
+        .filter(|a| !a.is_empty())
+        .ok_or_else(|| {
+            at(
+                el.line(),
+                format!("source '{source}' is not udp://host:port (the only transport)"),
+            )
+        })?
+        .to_owned();
+    let (mut inputs, mut outputs) = (Vec::new(), Vec::new());
+    for c in el
+        .children_local("Connectors")
+        .flat_map(|c| c.children_local("Connector"))
+    {
+        let cname = c
+            .attr("name")
+            .ok_or_else(|| at(c.line(), "a connector lacks a name".into()))?;
+        if let Some(t) = c.children().next().map(|t| t.local_name())
+            && t != "Real"
+        {
+            return Err(at(
+                c.line(),
+                format!("connector '{cname}' is {t}; a device exchanges Reals only"),
+            ));
+        }
+        match c.attr("kind") {
+            Some("input") => inputs.push(cname.to_owned()),
+            Some("output") => outputs.push(cname.to_owned()),
+            other => {
+                return Err(at(
+                    c.line(),
+                    format!(
+                        "connector '{cname}' has kind {other:?}; a device's are input or output"
+                    ),
+                ));
+            }
+        }
+    }
+    if inputs.len().max(outputs.len()) > armc_device_protocol::MAX_VALUES {
+        return Err(at(
+            el.line(),
+            format!(
+                "{} inputs and {} outputs: one datagram carries at most {}",
+                inputs.len(),
+                outputs.len(),
+                armc_device_protocol::MAX_VALUES
+            ),
+        ));
+    }
+    let (mut timeout, mut on_timeout) = (DEVICE_TIMEOUT, OnTimeout::Stop);
+    for d in annotations(el, ARMC_ANNOTATION)
+        .into_iter()
+        .flat_map(|a| a.descendants_local("Device"))
+    {
+        if let Some(t) = parse_f64(d, "timeout", ssd)? {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(at(
+                    d.line(),
+                    format!("timeout {t} s is not a positive number"),
+                ));
+            }
+            timeout = t;
+        }
+        on_timeout = match d.attr("onTimeout") {
+            None | Some("stop") => OnTimeout::Stop,
+            Some("hold") => OnTimeout::Hold,
+            Some(o) => {
+                return Err(at(d.line(), format!("onTimeout '{o}' is not stop or hold")));
+            }
+        };
+    }
+    Ok(DeviceSpec {
+        address,
+        inputs,
+        outputs,
+        timeout,
+        on_timeout,
     })
 }
 

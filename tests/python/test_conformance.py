@@ -11,6 +11,7 @@ import tempfile
 import zipfile
 
 import fmpy
+import pytest
 from fmpy.validation import validate_fmu
 from fmpy.model_description import read_model_description
 
@@ -101,6 +102,15 @@ def test_serialized_state_replays_the_run_bitwise(fmu):
               if v.causality == "input" and v.type == "Real" and v.variability == "continuous"]
     outputs = [v.valueReference for v in md.modelVariables
                if v.causality == "output" and v.type == "Real"]
+    if not md.coSimulation.canGetAndSetFMUstate:
+        # WallClock (a wall-clock instant cannot be restored) declares no
+        # FMU state: the layer refuses the call with fmi2Error.
+        from fmpy.fmi1 import FMICallException
+        with initialised_slave(fmu, "state") as (slave, _, _):
+            slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+            with pytest.raises(FMICallException, match="fmi2GetFMUstate failed with status 3"):
+                slave.getFMUstate()
+        return
     with initialised_slave(fmu, "state") as (slave, _, _):
 
         def run(k0, n):

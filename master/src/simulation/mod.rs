@@ -216,6 +216,12 @@ fn run_inner(
     let mut loaded: Vec<(PathBuf, Rc<LoadedFmu>)> = Vec::new();
     let mut components: Vec<Component> = Vec::new();
     for spec in &system.components {
+        if let Some(d) = &spec.device {
+            let fmu = Rc::new(LoadedFmu::device(&spec.name, d));
+            components_out.push(component_summary(spec, Some(&fmu.md)));
+            components.push(Component::device(&spec.name, d, fmu, spec.step_factor)?);
+            continue;
+        }
         let fmu = match loaded.iter().find(|(p, _)| *p == spec.source) {
             Some((_, f)) => f.clone(),
             None => {
@@ -315,6 +321,7 @@ fn run_inner(
             out.fmi_time_s = Some(p.time.as_secs_f64());
             out.fmi_calls = Some(p.calls);
         }
+        out.device = c.device_report();
     }
     // After fmi2Fatal no instance of that FMU may be called, not even freed.
     let fatal: Vec<*const LoadedFmu> = run

@@ -716,9 +716,7 @@ pub(super) fn simulate(
     // Initialization: experiment, parameters and start values, then the
     // connections in dependency order inside Initialization mode.
     for c in &mut run.components {
-        c.call("fmi2SetupExperiment", t0, |i| {
-            i.setup_experiment(opts.tolerance, t0, Some(stop)).map(drop)
-        })?;
+        c.setup_experiment(opts.tolerance, t0, stop)?;
     }
     for spec in &system.components {
         let ci = run
@@ -746,18 +744,14 @@ pub(super) fn simulate(
         run.components[ci].set_text(&v, &a.value, t0)?;
     }
     for c in &mut run.components {
-        c.call("fmi2EnterInitializationMode", t0, |i| {
-            Common::enter_initialization_mode(i).map(drop)
-        })?;
+        c.enter_initialization_mode(t0)?;
     }
     let init_ops = run.plan.init_ops.clone();
     for op in &init_ops {
         run.execute(op, t0)?;
     }
     for c in &mut run.components {
-        c.call("fmi2ExitInitializationMode", t0, |i| {
-            Common::exit_initialization_mode(i).map(drop)
-        })?;
+        c.exit_initialization_mode(t0)?;
     }
     for op in init_ops.iter().filter(|op| matches!(op, Op::Get { .. })) {
         run.execute(op, t0)?;

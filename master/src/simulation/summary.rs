@@ -32,6 +32,10 @@ pub struct ComponentSummary {
     pub fmi_time_s: Option<f64>,
     /// Number of its FMI calls (with --profile).
     pub fmi_calls: Option<u64>,
+    /// A device's exchanges: requests, replies, timeouts, late, lost,
+    /// out-of-order, duplicate and foreign datagrams, round trips.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub device: Option<crate::device::DeviceReport>,
 }
 
 /// `summary.json`.
@@ -162,6 +166,7 @@ pub(super) fn component_summary(
         step_factor: spec.step_factor,
         fmi_time_s: None,
         fmi_calls: None,
+        device: None,
     }
 }
 
