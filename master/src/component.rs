@@ -18,6 +18,7 @@ use fmi::traits::FmiImport;
 use crate::device::{Device, DeviceReport};
 use crate::error::MasterError;
 use crate::fmu_log;
+use crate::isolate::{Failure, Host, Op, Values};
 use crate::ssp::DeviceSpec;
 use crate::watchdog::Watch;
 
@@ -40,6 +41,14 @@ pub struct LoadedFmu {
 }
 
 impl LoadedFmu {
+    /// An FMU's description only (its instances are hosted apart,
+    /// [`crate::isolate`]).
+    pub fn described(path: &Path, component: &str) -> Result<LoadedFmu, MasterError> {
+        let md = crate::ssp::read_description(path)
+            .map_err(|e| MasterError::component(component, e.message))?;
+        Ok(LoadedFmu::of(None, md, path.to_owned()))
+    }
+
     /// A device's connectors, as the variables of a description.
     pub fn device(name: &str, spec: &DeviceSpec) -> LoadedFmu {
         LoadedFmu::of(
@@ -150,6 +159,7 @@ pub struct Component {
 enum Inner {
     Fmu(InstanceCS),
     Device(Box<Device>),
+    Isolated(Box<Host>),
 }
 
 impl Component {
@@ -175,11 +185,81 @@ impl Component {
         })
     }
 
+    /// Hosts an instance of `fmu` in a child process of `program` (`armc
+    /// host-fmu`), each call waiting at most `limit`.
+    pub fn isolated(
+        name: &str,
+        instance_name: &str,
+        fmu: Rc<LoadedFmu>,
+        step_factor: u64,
+        program: &Path,
+        limit: Option<Duration>,
+    ) -> Result<Component, MasterError> {
+        let host = Host::start(program, &fmu.path, instance_name, limit)
+            .map_err(|e| MasterError::fmi(name, "fmi2Instantiate", 0.0, e))?;
+        Ok(Component {
+            name: name.to_owned(),
+            instance_name: instance_name.to_owned(),
+            inst: Inner::Isolated(Box::new(host)),
+            fmu,
+            step_factor,
+            profile: None,
+            fatal: false,
+            watch: None,
+            ints: Vec::new(),
+            plain: false,
+        })
+    }
+
     /// A device's exchanges so far (None for an FMU).
     pub fn device_report(&self) -> Option<DeviceReport> {
         match &self.inst {
             Inner::Device(d) => Some(d.report()),
-            Inner::Fmu(_) => None,
+            _ => None,
+        }
+    }
+
+    /// Forwards `op` to an isolated instance; None if the instance is not
+    /// isolated.
+    fn forward(
+        &mut self,
+        call: &'static str,
+        op: Op,
+        t: f64,
+        h: f64,
+        vrs: &[u32],
+        values: Values<'_>,
+    ) -> Option<Result<(), MasterError>> {
+        let Inner::Isolated(host) = &mut self.inst else {
+            return None;
+        };
+        let r = host.call(op, t, h, vrs, values);
+        Some(r.map_err(|f| self.isolated_failed(call, t, f)))
+    }
+
+    /// The error of an isolated instance's failed `call` at `t`.
+    #[cold]
+    fn isolated_failed(&mut self, call: &'static str, t: f64, f: Failure) -> MasterError {
+        match f {
+            Failure::Fmi(e, said) => self.failed_said(call, t, e, &said),
+            Failure::Died(why) => MasterError::fmi(
+                &self.name,
+                call,
+                t,
+                format!(
+                    "the FMU's process {why} (hosted apart by --isolate: the master and the \
+                     other components are unharmed)"
+                ),
+            ),
+            Failure::Hung(d) => MasterError::fmi(
+                &self.name,
+                call,
+                t,
+                format!(
+                    "did not return within {} s (--call-time-limit); its process was killed",
+                    d.as_secs_f64()
+                ),
+            ),
         }
     }
 
@@ -225,7 +305,7 @@ impl Component {
     }
 
     /// Marks every call of this component, the `index`-th of its system, on
-    /// `watch` (a device has its own timeout).
+    /// `watch` (a device and an isolated instance have their own timeouts).
     pub fn set_watch(&mut self, watch: Arc<Watch>, index: usize) {
         if matches!(self.inst, Inner::Fmu(_)) {
             self.watch = Some((watch, index));
@@ -236,7 +316,11 @@ impl Component {
     /// Drops the component without calling its FMU again: the instance is not
     /// freed and the unpacked FMU stays loaded (after fmi2Fatal, or a call
     /// that never returned).
-    pub fn abandon(self) {
+    pub fn abandon(mut self) {
+        // A hosted instance's process is ended instead.
+        if let Inner::Isolated(h) = &mut self.inst {
+            h.kill();
+        }
         std::mem::forget(self);
     }
 
@@ -253,7 +337,7 @@ impl Component {
                 &self.name,
                 call,
                 t,
-                "a device takes no FMI call",
+                "a device or an isolated instance takes no direct FMI call",
             ));
         };
         if self.plain {
@@ -290,7 +374,7 @@ impl Component {
     pub(crate) fn instance(&mut self) -> &mut InstanceCS {
         match &mut self.inst {
             Inner::Fmu(i) => i,
-            Inner::Device(_) => unreachable!("a device is never plain"),
+            _ => unreachable!("only an FMU's instance is plain"),
         }
     }
 
@@ -314,6 +398,17 @@ impl Component {
         if matches!(self.inst, Inner::Device(_)) {
             return Ok(());
         }
+        let p = [tolerance.unwrap_or(f64::NAN), stop];
+        if let Some(r) = self.forward(
+            "fmi2SetupExperiment",
+            Op::Setup,
+            t0,
+            0.0,
+            &[],
+            Values::Real(&p),
+        ) {
+            return r;
+        }
         self.call("fmi2SetupExperiment", t0, |i| {
             i.setup_experiment(tolerance, t0, Some(stop)).map(drop)
         })
@@ -327,6 +422,16 @@ impl Component {
                 .exchange(t0, 0.0)
                 .map_err(|e| self.device_failed("start of the run (step 0)", t0, e));
         }
+        if let Some(r) = self.forward(
+            "fmi2EnterInitializationMode",
+            Op::EnterInit,
+            t0,
+            0.0,
+            &[],
+            Values::None,
+        ) {
+            return r;
+        }
         self.call("fmi2EnterInitializationMode", t0, |i| {
             Common::enter_initialization_mode(i).map(drop)
         })
@@ -336,6 +441,16 @@ impl Component {
     pub fn exit_initialization_mode(&mut self, t0: f64) -> Result<(), MasterError> {
         if matches!(self.inst, Inner::Device(_)) {
             return Ok(());
+        }
+        if let Some(r) = self.forward(
+            "fmi2ExitInitializationMode",
+            Op::ExitInit,
+            t0,
+            0.0,
+            &[],
+            Values::None,
+        ) {
+            return r;
         }
         self.call("fmi2ExitInitializationMode", t0, |i| {
             Common::exit_initialization_mode(i).map(drop)
@@ -347,6 +462,17 @@ impl Component {
     #[inline(never)]
     pub(crate) fn failed(&mut self, call: &'static str, t: f64, e: Fmi2Error) -> MasterError {
         let said = fmu_log::take(&self.instance_name);
+        self.failed_said(call, t, e, &said)
+    }
+
+    /// The error of a failed `call` at `t`, with what the FMU logged (`said`).
+    fn failed_said(
+        &mut self,
+        call: &'static str,
+        t: f64,
+        e: Fmi2Error,
+        said: &[String],
+    ) -> MasterError {
         let status = match e {
             Fmi2Error::Discard => {
                 "returned fmi2Discard (this master takes fixed steps and cannot retry one)"
@@ -361,7 +487,7 @@ impl Component {
             }
             other => format!("returned {other}"),
         };
-        MasterError::fmi(&self.name, call, t, with_log(&status, &said))
+        MasterError::fmi(&self.name, call, t, with_log(&status, said))
     }
 
     /// The variable `name`, or an error listing what there is.
@@ -406,18 +532,28 @@ impl Component {
             }
             VarType::Integer => {
                 let x: i32 = text.trim().parse().map_err(|_| bad("a 32-bit integer"))?;
-                self.call("fmi2SetInteger", t, |i| i.set_integer(&vr, &[x]).map(drop))
+                self.set_values(VarType::Integer, &vr, &[f64::from(x)], t)
             }
             VarType::Boolean => {
                 let x = match text.trim() {
-                    "true" | "1" => 1,
-                    "false" | "0" => 0,
+                    "true" | "1" => 1.0,
+                    "false" | "0" => 0.0,
                     _ => return Err(bad("true, false, 1 or 0")),
                 };
-                self.call("fmi2SetBoolean", t, |i| i.set_boolean(&vr, &[x]).map(drop))
+                self.set_values(VarType::Boolean, &vr, &[x], t)
             }
             VarType::String => {
                 let s = std::ffi::CString::new(text).map_err(|_| bad("a string without NUL"))?;
+                if let Some(r) = self.forward(
+                    "fmi2SetString",
+                    Op::SetString,
+                    t,
+                    0.0,
+                    &vr,
+                    Values::Str(&[text]),
+                ) {
+                    return r;
+                }
                 self.call("fmi2SetString", t, |i| i.set_string(&vr, &[s]))
             }
         }
@@ -431,6 +567,16 @@ impl Component {
             return d
                 .set(vrs, values)
                 .map_err(|e| self.device_failed("set inputs", t, e));
+        }
+        if let Some(r) = self.forward(
+            "fmi2SetReal",
+            Op::SetReal,
+            t,
+            0.0,
+            vrs,
+            Values::Real(values),
+        ) {
+            return r;
         }
         if !self.plain {
             return self.call("fmi2SetReal", t, |i| i.set_real(vrs, values).map(drop));
@@ -449,6 +595,14 @@ impl Component {
                 .get(vrs, out)
                 .map_err(|e| self.device_failed("get outputs", t, e));
         }
+        if let Some(r) = self.forward("fmi2GetReal", Op::GetReal, t, 0.0, vrs, Values::None) {
+            if let Inner::Isolated(h) = &self.inst
+                && r.is_ok()
+            {
+                out.copy_from_slice(&h.reals);
+            }
+            return r;
+        }
         if !self.plain {
             return self.call("fmi2GetReal", t, |i| i.get_real(vrs, out).map(drop));
         }
@@ -465,6 +619,9 @@ impl Component {
             return d
                 .exchange(t, h)
                 .map_err(|e| self.device_failed("step", t, e));
+        }
+        if let Some(r) = self.forward("fmi2DoStep", Op::DoStep, t, h, &[], Values::None) {
+            return r;
         }
         if !self.plain {
             return self.call("fmi2DoStep", t, |i| i.do_step(t, h, true).map(drop));
@@ -489,6 +646,15 @@ impl Component {
                 let mut v = std::mem::take(&mut self.ints);
                 v.clear();
                 v.extend(values.iter().map(|x| to_fmi_int(ty, *x)));
+                let (call, op) = if ty == VarType::Integer {
+                    ("fmi2SetInteger", Op::SetInteger)
+                } else {
+                    ("fmi2SetBoolean", Op::SetBoolean)
+                };
+                if let Some(r) = self.forward(call, op, t, 0.0, vrs, Values::Int(&v)) {
+                    self.ints = v;
+                    return r;
+                }
                 let r = if ty == VarType::Integer {
                     self.call("fmi2SetInteger", t, |i| i.set_integer(vrs, &v).map(drop))
                 } else {
@@ -518,6 +684,21 @@ impl Component {
                 let mut v = std::mem::take(&mut self.ints);
                 v.clear();
                 v.resize(vrs.len(), 0);
+                let (call, op) = if ty == VarType::Integer {
+                    ("fmi2GetInteger", Op::GetInteger)
+                } else {
+                    ("fmi2GetBoolean", Op::GetBoolean)
+                };
+                if let Some(r) = self.forward(call, op, t, 0.0, vrs, Values::None) {
+                    if let Inner::Isolated(h) = &self.inst
+                        && r.is_ok()
+                    {
+                        v.copy_from_slice(&h.ints);
+                    }
+                    out.iter_mut().zip(&v).for_each(|(o, x)| *o = f64::from(*x));
+                    self.ints = v;
+                    return r;
+                }
                 let r = if ty == VarType::Integer {
                     self.call("fmi2GetInteger", t, |i| {
                         i.get_integer(vrs, &mut v).map(drop)
@@ -543,6 +724,9 @@ impl Component {
         if let Inner::Device(d) = &mut self.inst {
             d.end(t);
             return Ok(());
+        }
+        if let Some(r) = self.forward("fmi2Terminate", Op::Terminate, t, 0.0, &[], Values::None) {
+            return r;
         }
         self.call("fmi2Terminate", t, |i| Common::terminate(i).map(drop))
     }

@@ -18,6 +18,7 @@ pub mod error;
 pub mod file_inputs;
 pub mod fmu_log;
 pub mod info;
+pub mod isolate;
 pub mod pacing;
 pub mod pack;
 pub mod parallel;

@@ -103,6 +103,20 @@ enum Command {
         /// component=host:port (repeatable)
         #[arg(long = "device", value_name = "C=HOST:PORT")]
         devices: Vec<String>,
+        /// Host each FMU instance in a child process: an FMU that crashes,
+        /// aborts, exits or hangs (past --call-time-limit) is reported with
+        /// the component, the call and the time, and the results are kept
+        #[arg(long)]
+        isolate: bool,
+    },
+    /// Serve one FMU instance over stdin and stdout (the child of `run
+    /// --isolate`)
+    #[command(hide = true)]
+    HostFmu {
+        /// The .fmu file
+        fmu: PathBuf,
+        /// The instance name
+        instance: String,
     },
     /// Run the Cartesian grid of the --set lists in parallel; writes DIR/sweep.csv
     Sweep {
@@ -255,6 +269,7 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
             real_time,
             overrun,
             devices,
+            isolate,
         } => {
             let mut system = ssp::load(&common.system)?;
             for d in &devices {
@@ -269,6 +284,11 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
                 .map(|s| Assignment::parse(s))
                 .collect::<Result<_, _>>()?;
             o.profile = profile;
+            if isolate {
+                o.isolate = Some(std::env::current_exe().map_err(|e| {
+                    MasterError::system(format!("--isolate: where is this program? {e}"))
+                })?);
+            }
             o.real_time = real_time
                 .map(|factor| {
                     Ok::<_, MasterError>(armc_master::pacing::RealTime {
@@ -398,6 +418,12 @@ fn main_inner(cli: Cli) -> Result<ExitCode, MasterError> {
         }
         Command::Info { fmu } => {
             print!("{}", info::info(&fmu)?);
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::HostFmu { fmu, instance } => {
+            armc_master::isolate::serve(&fmu, &instance).map_err(|e| {
+                MasterError::component(&instance, format!("host-fmu {}: {e}", fmu.display()))
+            })?;
             Ok(ExitCode::SUCCESS)
         }
         Command::CliReference => {

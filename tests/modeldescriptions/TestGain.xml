@@ -15,7 +15,7 @@
     <ScalarVariable name="y" valueReference="1" causality="output" variability="continuous" initial="calculated" description="Output k u"><Real/></ScalarVariable>
     <ScalarVariable name="k" valueReference="2" causality="parameter" variability="tunable" initial="exact" description="Gain"><Real start="1"/></ScalarVariable>
     <ScalarVariable name="failAt" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Time (s) from which every step fails; negative: never"><Real start="-1"/></ScalarVariable>
-    <ScalarVariable name="failMode" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="How a step from failAt on fails: 0 fmi2Error, 1 fmi2Discard, 2 fmi2Fatal, 3 it never returns (a hung FMU, for the master's time limit)"><Integer start="0" min="0" max="3"/></ScalarVariable>
+    <ScalarVariable name="failMode" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="How a step from failAt on fails: 0 fmi2Error, 1 fmi2Discard, 2 fmi2Fatal, 3 it never returns (a hung FMU, for the master's time limit), 4 a segmentation fault, 5 abort(), 6 exit(3) (the host process dies: armc run --isolate)"><Integer start="0" min="0" max="6"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs><Unknown index="2" dependencies="1"/></Outputs>

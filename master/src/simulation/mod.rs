@@ -63,8 +63,9 @@ fn whole_steps(span: f64, h: f64, what: &str) -> Result<u64, MasterError> {
 /// directory. Both are written also when the run fails.
 pub fn run(system: &SystemSpec, opts: &RunOptions) -> Outcome {
     match opts.call_time_limit {
-        None => run_here(system, opts, &Shared::new(false)),
-        Some(limit) => run_watched(system, opts, limit),
+        // Isolated instances time their calls in the master's own thread.
+        Some(limit) if opts.isolate.is_none() => run_watched(system, opts, limit),
+        _ => run_here(system, opts, &Shared::new(false)),
     }
 }
 
@@ -225,20 +226,33 @@ fn run_inner(
         let fmu = match loaded.iter().find(|(p, _)| *p == spec.source) {
             Some((_, f)) => f.clone(),
             None => {
-                let f = Rc::new(load_fmu(&spec.source, &spec.name)?);
+                let f = Rc::new(match &opts.isolate {
+                    Some(_) => LoadedFmu::described(&spec.source, &spec.name)?,
+                    None => load_fmu(&spec.source, &spec.name)?,
+                });
                 loaded.push((spec.source.clone(), f.clone()));
                 f
             }
         };
         components_out.push(component_summary(spec, Some(&fmu.md)));
         let instance_name = format!("{}{}", spec.name, opts.instance_suffix);
-        components.push(Component::new(
-            &spec.name,
-            &instance_name,
-            fmu,
-            spec.step_factor,
-            opts.profile,
-        )?);
+        components.push(match &opts.isolate {
+            Some(program) => Component::isolated(
+                &spec.name,
+                &instance_name,
+                fmu,
+                spec.step_factor,
+                program,
+                opts.call_time_limit,
+            )?,
+            None => Component::new(
+                &spec.name,
+                &instance_name,
+                fmu,
+                spec.step_factor,
+                opts.profile,
+            )?,
+        });
     }
     let mut files = Vec::new();
     let mut targets = Vec::new();

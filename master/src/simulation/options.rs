@@ -75,6 +75,10 @@ pub struct RunOptions {
     /// Pace the run to the wall clock (see [`crate::pacing`]); unpaced by
     /// default.
     pub real_time: Option<crate::pacing::RealTime>,
+    /// Host each FMU instance in a child process of this program (`armc`,
+    /// whose `host-fmu` serves it; see [`crate::isolate`]); in-process by
+    /// default. `call_time_limit` then bounds each forwarded call.
+    pub isolate: Option<PathBuf>,
 }
 
 impl RunOptions {
@@ -97,6 +101,7 @@ impl RunOptions {
             instance_suffix: String::new(),
             call_time_limit: None,
             real_time: None,
+            isolate: None,
         }
     }
 }

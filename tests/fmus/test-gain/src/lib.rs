@@ -37,6 +37,16 @@ impl Model for TestGain {
                     // A hung model: the master's per-call time limit must act.
                     std::thread::sleep(std::time::Duration::from_secs(1));
                 },
+                // A model that takes its host down (`armc run --isolate`
+                // must survive it).
+                4 => {
+                    // SAFETY: none, on purpose: a store through the null
+                    // pointer, the crash of a faulty FMU (SIGSEGV).
+                    unsafe { std::ptr::null_mut::<u8>().write_volatile(1) };
+                    StepError::Failed(why)
+                }
+                5 => std::process::abort(),
+                6 => std::process::exit(3),
                 _ => StepError::Failed(why),
             });
         }
