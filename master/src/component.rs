@@ -422,19 +422,24 @@ impl Component {
                 .exchange(t0, 0.0)
                 .map_err(|e| self.device_failed("start of the run (step 0)", t0, e));
         }
-        if let Some(r) = self.forward(
-            "fmi2EnterInitializationMode",
-            Op::EnterInit,
-            t0,
-            0.0,
-            &[],
-            Values::None,
-        ) {
-            return r;
-        }
-        self.call("fmi2EnterInitializationMode", t0, |i| {
+        self.bare("fmi2EnterInitializationMode", Op::EnterInit, t0, |i| {
             Common::enter_initialization_mode(i).map(drop)
         })
+    }
+
+    /// A call without arguments but the time: forwarded to an isolated
+    /// instance as `op`, else `f` on the instance.
+    fn bare(
+        &mut self,
+        call: &'static str,
+        op: Op,
+        t: f64,
+        f: impl FnOnce(&mut InstanceCS) -> Result<(), Fmi2Error>,
+    ) -> Result<(), MasterError> {
+        if let Some(r) = self.forward(call, op, t, 0.0, &[], Values::None) {
+            return r;
+        }
+        self.call(call, t, f)
     }
 
     /// `fmi2ExitInitializationMode` (nothing for a device).
@@ -442,17 +447,7 @@ impl Component {
         if matches!(self.inst, Inner::Device(_)) {
             return Ok(());
         }
-        if let Some(r) = self.forward(
-            "fmi2ExitInitializationMode",
-            Op::ExitInit,
-            t0,
-            0.0,
-            &[],
-            Values::None,
-        ) {
-            return r;
-        }
-        self.call("fmi2ExitInitializationMode", t0, |i| {
+        self.bare("fmi2ExitInitializationMode", Op::ExitInit, t0, |i| {
             Common::exit_initialization_mode(i).map(drop)
         })
     }
@@ -725,10 +720,9 @@ impl Component {
             d.end(t);
             return Ok(());
         }
-        if let Some(r) = self.forward("fmi2Terminate", Op::Terminate, t, 0.0, &[], Values::None) {
-            return r;
-        }
-        self.call("fmi2Terminate", t, |i| Common::terminate(i).map(drop))
+        self.bare("fmi2Terminate", Op::Terminate, t, |i| {
+            Common::terminate(i).map(drop)
+        })
     }
 }
 

@@ -4,24 +4,14 @@
 //! order, twice, with garbage, refuses, or not at all. The protocol is
 //! armc_device_protocol's; the accounting is the master's summary.json.
 
+mod common;
+
 use std::net::UdpSocket;
 use std::path::{Path, PathBuf};
 
 use armc_device_protocol::{Kind, Packet, decode, encode};
 use armc_master::{RunOptions, load, run};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .canonicalize()
-        .unwrap()
-}
-
-fn out_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("armc-devices-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use common::{out_dir, root};
 
 /// What the test device does with the requests of given sequence numbers
 /// (1 is the run's start, the step from t_n = n h is n + 2).
@@ -119,6 +109,17 @@ fn device_system(dir: &Path, address: &str, on: &str) -> PathBuf {
     p
 }
 
+/// Runs feedback.ssd with its gain the device at `address` (`on` a timeout)
+/// in `dir`, writing into `dir`/out.
+fn run_against(dir: &Path, address: &str, on: &str) -> (PathBuf, armc_master::Outcome) {
+    let out = dir.join("out");
+    let outcome = run(
+        &load(&device_system(dir, address, on)).unwrap(),
+        &RunOptions::new(&out),
+    );
+    (out, outcome)
+}
+
 fn summary(out: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
 }
@@ -146,11 +147,7 @@ fn column(out: &Path, name: &str) -> Vec<f64> {
 fn a_device_in_the_loop_answers_each_step_and_is_accounted() {
     let dir = out_dir("loop");
     let (address, dev) = device(-2.0, Misbehave::default());
-    let out = dir.join("out");
-    let outcome = run(
-        &load(&device_system(&dir, &address, "stop")).unwrap(),
-        &RunOptions::new(&out),
-    );
+    let (out, outcome) = run_against(&dir, &address, "stop");
     assert!(outcome.error.is_none(), "{:?}", outcome.error);
     assert_eq!(dev.join().unwrap(), 101, "the start and 100 steps");
     let x = column(&out, "int.x");
@@ -204,11 +201,7 @@ fn late_lost_out_of_order_duplicate_and_foreign_replies_are_counted() {
         ..Misbehave::default()
     };
     let (address, dev) = device(-2.0, m);
-    let out = dir.join("out");
-    let outcome = run(
-        &load(&device_system(&dir, &address, "hold")).unwrap(),
-        &RunOptions::new(&out),
-    );
+    let (out, outcome) = run_against(&dir, &address, "hold");
     assert!(outcome.error.is_none(), "{:?}", outcome.error);
     dev.join().unwrap();
     let d = &summary(&out)["components"][1]["device"];
@@ -236,11 +229,7 @@ fn a_device_that_does_not_answer_stops_the_run_naming_it() {
             ..Misbehave::default()
         },
     );
-    let out = dir.join("out");
-    let outcome = run(
-        &load(&device_system(&dir, &address, "stop")).unwrap(),
-        &RunOptions::new(&out),
-    );
+    let (out, outcome) = run_against(&dir, &address, "stop");
     let e = outcome
         .error
         .expect("the device does not answer the step from 0.3 s");
@@ -278,10 +267,7 @@ fn a_refusal_and_a_closed_port_are_errors_that_say_so() {
             ..Misbehave::default()
         },
     );
-    let outcome = run(
-        &load(&device_system(&dir, &address, "stop")).unwrap(),
-        &RunOptions::new(dir.join("out")),
-    );
+    let (_, outcome) = run_against(&dir, &address, "stop");
     let e = outcome.error.expect("refused").to_string();
     assert!(
         e.contains("the device refused request 6 (the step from t = 0.04 s by 0.01 s): torque limit tripped"),
@@ -292,10 +278,7 @@ fn a_refusal_and_a_closed_port_are_errors_that_say_so() {
     let closed = UdpSocket::bind("127.0.0.1:0").unwrap();
     let address = closed.local_addr().unwrap().to_string();
     drop(closed);
-    let outcome = run(
-        &load(&device_system(&dir, &address, "stop")).unwrap(),
-        &RunOptions::new(dir.join("out")),
-    );
+    let (_, outcome) = run_against(&dir, &address, "stop");
     let e = outcome.error.expect("nothing listens").to_string();
     // Linux reports the ICMP port-unreachable of a connected socket.
     assert!(

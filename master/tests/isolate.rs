@@ -7,23 +7,13 @@
 //! in-process run's results byte for byte. One test: the children of this
 //! process are counted, so nothing else may run beside it.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use armc_master::{Assignment, RunOptions, load, run};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .canonicalize()
-        .unwrap()
-}
-
-fn out_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("armc-isolate-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use common::{out_dir, root};
 
 /// This process's live children (from /proc: each process's parent).
 fn children() -> Vec<String> {

@@ -4,18 +4,14 @@
 //! multi-rate hold, algebraic-loop detection, failure reporting, parameter
 //! overrides, file-driven inputs, .ssp archives and sweeps.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use armc_master::results::Format;
 use armc_master::{Assignment, Mode, RunOptions, load, run};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .canonicalize()
-        .unwrap()
-}
+use common::{out_dir, root};
 
 fn system(name: &str) -> PathBuf {
     let fmus = root().join("dist/test-fmus");
@@ -25,19 +21,6 @@ fn system(name: &str) -> PathBuf {
         fmus.display()
     );
     root().join("tests/systems").join(name)
-}
-
-/// A fresh output directory, unique per call: tests run in parallel, and
-/// several run the same system.
-fn out_dir(name: &str) -> PathBuf {
-    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let d = std::env::temp_dir().join(format!(
-        "armc-master-test-{}-{k}-{name}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&d);
-    d
 }
 
 /// results.csv as (header, rows).
