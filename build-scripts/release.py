@@ -38,6 +38,10 @@ def die(msg):
     sys.exit(f"release: {msg}")
 
 
+# The programs of the bundle and the wheel: the master, the experiments and
+# PhantomPlant behind the device protocol (systems/armc_loop_device.ssd).
+PROGRAMS = ("armc", "armc-experiments", "phantom-device")
+
 def version():
     cargo = tomllib.loads((ROOT / "Cargo.toml").read_text())
     return cargo["workspace"]["package"]["version"]
@@ -56,6 +60,8 @@ def rewrite_sources(text: str, old: str, new: str, name: str) -> str:
     one of the bundle's FMUs."""
     sources = re.findall(r'source="([^"]*)"', text)
     for s in sources:
+        if s.startswith("udp://"):  # a device's address (doc/src/devices.md)
+            continue
         if not s.startswith(old) or Path(s).name[:-4] not in MODELS:
             die(f"{name}: FMU source {s!r} is not one of {old}<Model>.fmu")
     return text.replace(f'source="{old}', f'source="{new}')
@@ -79,7 +85,7 @@ def stage(target: Path, out: Path, ver: str) -> Path:
     if st.exists():
         shutil.rmtree(st)
     st.mkdir(parents=True)
-    for prog in ("armc", "armc-experiments"):
+    for prog in PROGRAMS:
         copy(target / "release" / prog, st / "bin" / prog, 0o755)
     for m in MODELS:
         fmu = ROOT / "dist" / "fmus" / f"{m}.fmu"
@@ -104,7 +110,7 @@ def stage(target: Path, out: Path, ver: str) -> Path:
     copy(target / "licenses" / "RUST-STANDARD-LIBRARY.html", st / "RUST-STANDARD-LIBRARY.html")
     (st / "VERSION").write_text(ver + "\n")
     with tempfile.TemporaryDirectory() as d:
-        elves = [st / "bin" / "armc", st / "bin" / "armc-experiments"]
+        elves = [st / "bin" / p for p in PROGRAMS]
         for m in MODELS:
             with zipfile.ZipFile(st / "fmus" / f"{m}.fmu") as z:
                 so = f"binaries/linux64/{m}.so"

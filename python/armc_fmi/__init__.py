@@ -63,8 +63,11 @@ def cases() -> dict:
     return {p.stem: p for p in sorted(d.glob("*.ssd"))}
 
 
+#: The installed programs.
+PROGRAMS = ("armc", "armc-experiments", "phantom-device")
+
 def program(name: str = "armc") -> Path:
-    """The installed program `armc` or `armc-experiments`."""
-    if name not in ("armc", "armc-experiments"):
-        raise KeyError(f"no program {name!r}: the programs are armc and armc-experiments")
+    """The installed program `armc`, `armc-experiments` or `phantom-device`."""
+    if name not in PROGRAMS:
+        raise KeyError(f"no program {name!r}: the programs are {', '.join(PROGRAMS)}")
     return _present(DATA / "bin" / name, f"the program {name}")

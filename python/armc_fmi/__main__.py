@@ -17,7 +17,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from . import DATA, __version__, cases, fmus, program, systems
+from . import DATA, PROGRAMS, __version__, cases, fmus, program, systems
 
 DEFAULT_CASE = "rhmpc-ecg-period-4-4"
 
@@ -75,8 +75,8 @@ def main(argv=None) -> int:
         print("data", DATA)
         for m, f in fmus().items():
             print(m, f)
-        print("armc", program("armc"))
-        print("armc-experiments", program("armc-experiments"))
+        for name in PROGRAMS:
+            print(name, program(name))
         return 0
     return _run(a)
 

@@ -1,4 +1,4 @@
-"""The console scripts `armc` and `armc-experiments`: each replaces itself
+"""The console scripts `armc`, `armc-experiments` and `phantom-device`: each replaces itself
 with the installed program, so its exit status, signals and output are the
 program's own."""
 
@@ -24,3 +24,8 @@ def armc() -> None:
 def armc_experiments() -> None:
     """`armc-experiments`: the closed-loop, prediction and ECG experiments."""
     _exec("armc-experiments")
+
+
+def phantom_device() -> None:
+    """`phantom-device`: PhantomPlant's model behind the armc device protocol."""
+    _exec("phantom-device")

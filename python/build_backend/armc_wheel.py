@@ -52,7 +52,7 @@ def _stage() -> Path:
         raise RuntimeError("ARMC_RELEASE_STAGE is not set: build the wheel with "
                            "build-scripts/release, which stages the bundle and sets it")
     stage = Path(s).resolve()
-    for need in ("VERSION", "bin/armc", "bin/armc-experiments", "fmus",
+    for need in ("VERSION", "bin/armc", "bin/armc-experiments", "bin/phantom-device", "fmus",
                  "systems/armc_loop.ssd"):
         if not (stage / need).exists():
             raise RuntimeError(f"ARMC_RELEASE_STAGE={stage}: no {need} (not a release stage)")

@@ -26,8 +26,13 @@ import libcosim_run
 from conftest import ROOT, TARGET, SSP_NS as NS
 
 MADE_TO_FAIL = {"failing.ssd", "loop.ssd"}
-SHIPPED = sorted((ROOT / "systems").glob("*.ssd")) + sorted((ROOT / "experiments" / "systems").glob("*.ssd")) \
+# A system with a device component (application/x-armc-device, the loop
+# against phantom-device) runs in armc only: other masters have no devices
+# (doc/src/devices.md says so); the test below checks that it is the only one.
+ARMC_ONLY = {"armc_loop_device.ssd"}
+ALL_SYSTEMS = sorted((ROOT / "systems").glob("*.ssd")) + sorted((ROOT / "experiments" / "systems").glob("*.ssd")) \
     + sorted((ROOT / "tests" / "systems").glob("*.ssd"))
+SHIPPED = [p for p in ALL_SYSTEMS if p.name not in ARMC_ONLY]
 RUNNABLE = [p for p in SHIPPED if p.name not in MADE_TO_FAIL]
 ARMC = TARGET / "release" / "armc"
 
@@ -47,6 +52,13 @@ def oms_step(root):
     m = first.find("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", NS)
     assert m is not None, "no oms:FixedStepMaster in the OMSimulator annotation"
     return float(m.get("stepSize"))
+
+
+def test_the_systems_left_out_are_those_with_a_device():
+    """Every shipped system but those holding a device is run in the other
+    masters below; each left out holds one, and no other does."""
+    with_device = {p.name for p in ALL_SYSTEMS if "application/x-armc-device" in p.read_text()}
+    assert with_device == ARMC_ONLY
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=ident)

@@ -98,7 +98,7 @@ def unpack(release, into):
 def test_bundle_holds_what_a_user_needs(release, tmp_path):
     b = unpack(release, tmp_path)
     for f in ("README.md", "CHANGELOG.md", "LICENSE-MIT", "LICENSE-APACHE",
-              "THIRD-PARTY-NOTICES.md", "SHA256SUMS", "bin/armc", "bin/armc-experiments",
+              "THIRD-PARTY-NOTICES.md", "SHA256SUMS", "bin/armc", "bin/armc-experiments", "bin/phantom-device",
               "systems/armc_loop.ssd", "systems/cases/rhmpc-ecg-period-4-4.ssd"):
         assert (b / f).is_file(), f
     assert os.access(b / "bin" / "armc", os.X_OK)
@@ -124,9 +124,13 @@ def test_bundle_holds_what_a_user_needs(release, tmp_path):
                         "RUST-STANDARD-LIBRARY.html"):
                 assert f"documentation/licenses/{lic}" in names, (m, lic)
             assert f'version="{VERSION}"' in z.read("modelDescription.xml").decode()
-    # Every system's FMU sources resolve inside the bundle.
+    # Every system's FMU sources resolve inside the bundle (a device's is its
+    # address: the loop against bin/phantom-device).
     for ssd in [*(b / "systems").glob("*.ssd"), *(b / "systems" / "cases").glob("*.ssd")]:
         for src in re.findall(r'source="([^"]*)"', ssd.read_text()):
+            if src.startswith("udp://"):
+                assert ssd.name == "armc_loop_device.ssd" and os.access(b / "bin" / "phantom-device", os.X_OK)
+                continue
             target = (ssd.parent / src).resolve()
             assert target.is_file() and b.resolve() in target.parents, (ssd.name, src)
 
@@ -284,7 +288,8 @@ def test_set_version_sets_the_one_version(tmp_path):
     assert 'name = "a"\nversion = "9.8.7-rc.1"' in (tmp_path / "Cargo.lock").read_text()
     xmls = [*(tmp_path / "modeldescriptions").glob("*.xml"),
             *(tmp_path / "tests" / "modeldescriptions").glob("*.xml")]
-    assert len(xmls) == 9
+    # The six FMUs' and the test FMUs' (TestGain, TestIntegrator, TestSine, WallClock).
+    assert len(xmls) == 10
     for xml in xmls:
         text = xml.read_text()
         assert text.startswith('<?xml version="1.0"') and 'fmiVersion="2.0"' in text
