@@ -18,7 +18,7 @@ use fmi::traits::FmiImport;
 use crate::device::{Device, DeviceReport};
 use crate::error::MasterError;
 use crate::fmu_log;
-use crate::isolate::{Failure, Host, Op, Values};
+use crate::isolate::{Failure, Fault, Host, Op, Values};
 use crate::ssp::DeviceSpec;
 use crate::watchdog::Watch;
 
@@ -171,10 +171,28 @@ impl Component {
         step_factor: u64,
     ) -> Result<Component, MasterError> {
         let d = Device::connect(spec).map_err(|e| MasterError::component(name, e))?;
-        Ok(Component {
+        Ok(Component::apart(
+            name,
+            name,
+            Inner::Device(Box::new(d)),
+            fmu,
+            step_factor,
+        ))
+    }
+
+    /// A component that is not an FMU's instance in this process: neither
+    /// plain, watched nor profiled.
+    fn apart(
+        name: &str,
+        instance_name: &str,
+        inst: Inner,
+        fmu: Rc<LoadedFmu>,
+        step_factor: u64,
+    ) -> Component {
+        Component {
             name: name.to_owned(),
-            instance_name: name.to_owned(),
-            inst: Inner::Device(Box::new(d)),
+            instance_name: instance_name.to_owned(),
+            inst,
             fmu,
             step_factor,
             profile: None,
@@ -182,7 +200,7 @@ impl Component {
             watch: None,
             ints: Vec::new(),
             plain: false,
-        })
+        }
     }
 
     /// Hosts an instance of `fmu` in a child process of `program` (`armc
@@ -197,18 +215,13 @@ impl Component {
     ) -> Result<Component, MasterError> {
         let host = Host::start(program, &fmu.path, instance_name, limit)
             .map_err(|e| MasterError::fmi(name, "fmi2Instantiate", 0.0, e))?;
-        Ok(Component {
-            name: name.to_owned(),
-            instance_name: instance_name.to_owned(),
-            inst: Inner::Isolated(Box::new(host)),
+        Ok(Component::apart(
+            name,
+            instance_name,
+            Inner::Isolated(Box::new(host)),
             fmu,
             step_factor,
-            profile: None,
-            fatal: false,
-            watch: None,
-            ints: Vec::new(),
-            plain: false,
-        })
+        ))
     }
 
     /// A device's exchanges so far (None for an FMU).
@@ -233,14 +246,16 @@ impl Component {
         let Inner::Isolated(host) = &mut self.inst else {
             return None;
         };
+        debug_assert_eq!(call, op.function());
         let r = host.call(op, t, h, vrs, values);
-        Some(r.map_err(|f| self.isolated_failed(call, t, f)))
+        Some(r.map_err(|f| self.isolated_failed(f)))
     }
 
-    /// The error of an isolated instance's failed `call` at `t`.
+    /// The error of an isolated instance's failed call.
     #[cold]
-    fn isolated_failed(&mut self, call: &'static str, t: f64, f: Failure) -> MasterError {
-        match f {
+    fn isolated_failed(&mut self, f: Fault) -> MasterError {
+        let (call, t) = (f.op.function(), f.t);
+        match f.failure {
             Failure::Fmi(e, said) => self.failed_said(call, t, e, &said),
             Failure::Died(why) => MasterError::fmi(
                 &self.name,

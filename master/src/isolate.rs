@@ -9,8 +9,13 @@
 //! references as u32, then the values: f64 for Reals, i32 for Integers and
 //! Booleans, length-prefixed UTF-8 for Strings); a reply is
 //! `[status u8][count u32]`, the values got, and what the FMU logged (a
-//! length-prefixed UTF-8 text, lines joined by newlines). Little-endian; one
-//! request at a time.
+//! length-prefixed UTF-8 text, lines joined by newlines). Little-endian, in
+//! order. A set (`fmi2Set*`) is sent with its op's high bit set, and the
+//! master does not wait for its reply (flagged the same way): it reads it
+//! before the reply of the next call that waits (a step, a get). A set's
+//! failure is reported with the set's own name and time, and a process that
+//! dies in a set is known by the set's missing reply. A set thus costs no
+//! round trip.
 
 use std::io::{Read, Write};
 use std::path::Path;
@@ -52,6 +57,33 @@ pub enum Op {
 }
 
 impl Op {
+    /// The FMI function it forwards.
+    pub fn function(self) -> &'static str {
+        match self {
+            Op::Setup => "fmi2SetupExperiment",
+            Op::EnterInit => "fmi2EnterInitializationMode",
+            Op::ExitInit => "fmi2ExitInitializationMode",
+            Op::SetReal => "fmi2SetReal",
+            Op::GetReal => "fmi2GetReal",
+            Op::SetInteger => "fmi2SetInteger",
+            Op::GetInteger => "fmi2GetInteger",
+            Op::SetBoolean => "fmi2SetBoolean",
+            Op::GetBoolean => "fmi2GetBoolean",
+            Op::SetString => "fmi2SetString",
+            Op::DoStep => "fmi2DoStep",
+            Op::Terminate => "fmi2Terminate",
+            Op::Free => "fmi2FreeInstance",
+        }
+    }
+
+    /// A set: sent without waiting for a reply.
+    fn deferred(self) -> bool {
+        matches!(
+            self,
+            Op::SetReal | Op::SetInteger | Op::SetBoolean | Op::SetString
+        )
+    }
+
     fn from_u8(b: u8) -> Option<Op> {
         use Op::*;
         [
@@ -68,6 +100,8 @@ const OK: u8 = 0;
 const DISCARD: u8 = 1;
 const ERROR: u8 = 2;
 const FATAL: u8 = 3;
+/// On a request: a set that wants no reply; on a reply: the failure of one.
+const DEFER: u8 = 0x80;
 
 fn status_of(e: &Fmi2Error) -> u8 {
     match e {
@@ -75,6 +109,18 @@ fn status_of(e: &Fmi2Error) -> u8 {
         Fmi2Error::Fatal => FATAL,
         _ => ERROR,
     }
+}
+
+/// A forwarded call that failed: which (a set's failure surfaces at the next
+/// call that waits), at what time, and how.
+#[derive(Debug)]
+pub struct Fault {
+    /// The call.
+    pub op: Op,
+    /// Its simulation time.
+    pub t: f64,
+    /// How it failed.
+    pub failure: Failure,
 }
 
 /// How a forwarded call failed.
@@ -113,6 +159,11 @@ pub struct Host {
     /// The Integers or Booleans of the last get.
     pub ints: Vec<i32>,
     freed: bool,
+    /// Sets sent, not yet confirmed by a later reply.
+    pending: std::collections::VecDeque<(Op, f64)>,
+    /// A set's failure was read: replies of the calls after it are still
+    /// on their way, so the child is ended rather than called again.
+    broken: bool,
 }
 
 impl Host {
@@ -145,9 +196,11 @@ impl Host {
             reals: Vec::new(),
             ints: Vec::new(),
             freed: false,
+            pending: std::collections::VecDeque::new(),
+            broken: false,
         };
         // The child answers once it has instantiated: its first reply.
-        match h.receive(0) {
+        match h.receive_reply(0).map(drop) {
             Ok(()) => Ok(h),
             Err(Failure::Fmi(_, said)) => Err(format!(
                 "fmi2Instantiate failed in the child process: {}",
@@ -169,10 +222,11 @@ impl Host {
         h: f64,
         vrs: &[u32],
         values: Values<'_>,
-    ) -> Result<(), Failure> {
+    ) -> Result<(), Fault> {
+        let defer = op.deferred();
         let b = &mut self.buf;
         b.clear();
-        b.push(op as u8);
+        b.push(op as u8 | if defer { DEFER } else { 0 });
         b.extend_from_slice(&t.to_le_bytes());
         b.extend_from_slice(&h.to_le_bytes());
         b.extend_from_slice(&(vrs.len() as u32).to_le_bytes());
@@ -187,15 +241,68 @@ impl Host {
                 b.extend_from_slice(s.as_bytes());
             }),
         }
-        if let Err(e) = self.to.write_all(&self.buf).and_then(|()| self.to.flush()) {
-            return Err(self.died(&e.to_string()));
+        let written = self
+            .to
+            .write_all(&self.buf)
+            .and_then(|()| if defer { Ok(()) } else { self.to.flush() });
+        if let Err(e) = written {
+            let failure = self.died(&e.to_string());
+            return Err(Fault { op, t, failure });
+        }
+        if defer {
+            self.pending.push_back((op, t));
+            return Ok(());
         }
         let got = match op {
             Op::GetReal => 8,
             Op::GetInteger | Op::GetBoolean => 4,
             _ => 0,
         };
-        self.receive(got)?;
+        // The replies of the sets sent before it come first.
+        while let Some(&(set, at)) = self.pending.front() {
+            match self.receive_reply(0) {
+                Ok(Some(None)) => {
+                    self.pending.pop_front();
+                }
+                Ok(Some(Some(failure))) => {
+                    self.broken = true;
+                    return Err(Fault {
+                        op: set,
+                        t: at,
+                        failure,
+                    });
+                }
+                // A reply that is not a set's: the child is out of step.
+                Ok(None) | Err(Failure::Fmi(..)) => {
+                    self.broken = true;
+                    return Err(Fault {
+                        op: set,
+                        t: at,
+                        failure: Failure::Died("answered out of order".into()),
+                    });
+                }
+                // It died (or hung) in that set.
+                Err(failure) => {
+                    return Err(Fault {
+                        op: set,
+                        t: at,
+                        failure,
+                    });
+                }
+            }
+        }
+        match self.receive_reply(got) {
+            Ok(None) => {}
+            Ok(Some(_)) => {
+                self.broken = true;
+                return Err(Fault {
+                    op,
+                    t,
+                    failure: Failure::Died("answered out of order".into()),
+                });
+            }
+            Err(failure) => return Err(Fault { op, t, failure }),
+        }
         if op == Op::Free {
             self.freed = true;
             let _ = self.child.wait();
@@ -203,8 +310,11 @@ impl Host {
         Ok(())
     }
 
-    /// Reads a reply whose values are `width` bytes each.
-    fn receive(&mut self, width: usize) -> Result<(), Failure> {
+    /// Reads one reply whose values are `width` bytes each: `Ok(None)` for a
+    /// waiting call's fmi2OK, `Err` for its failure (or the process's);
+    /// `Ok(Some(None))` for a set's fmi2OK, `Ok(Some(Some))` for its failure.
+    #[allow(clippy::option_option)]
+    fn receive_reply(&mut self, width: usize) -> Result<Option<Option<Failure>>, Failure> {
         let deadline = self.limit.map(|l| (Instant::now() + l, l));
         let mut head = [0u8; 5];
         self.read(&mut head, deadline)?;
@@ -236,11 +346,17 @@ impl Host {
             .lines()
             .map(str::to_owned)
             .collect();
-        match head[0] {
-            OK => Ok(()),
-            DISCARD => Err(Failure::Fmi(Fmi2Error::Discard, said)),
-            FATAL => Err(Failure::Fmi(Fmi2Error::Fatal, said)),
-            _ => Err(Failure::Fmi(Fmi2Error::Error, said)),
+        let set = head[0] & DEFER != 0;
+        let failure = match head[0] & !DEFER {
+            OK => return Ok(set.then_some(None)),
+            DISCARD => Failure::Fmi(Fmi2Error::Discard, said),
+            FATAL => Failure::Fmi(Fmi2Error::Fatal, said),
+            _ => Failure::Fmi(Fmi2Error::Error, said),
+        };
+        if set {
+            Ok(Some(Some(failure)))
+        } else {
+            Err(failure)
         }
     }
 
@@ -296,6 +412,10 @@ impl Drop for Host {
     /// a second is killed.
     fn drop(&mut self) {
         if self.freed {
+            return;
+        }
+        if self.broken {
+            self.kill();
             return;
         }
         self.limit = Some(Duration::from_secs(1));
@@ -414,7 +534,9 @@ pub fn serve(fmu: &Path, instance: &str) -> Result<(), String> {
         if input.read_exact(&mut head).is_err() {
             return Ok(());
         }
-        let op = Op::from_u8(head[0]).ok_or_else(|| format!("unknown request {}", head[0]))?;
+        let defer = head[0] & DEFER != 0;
+        let op =
+            Op::from_u8(head[0] & !DEFER).ok_or_else(|| format!("unknown request {}", head[0]))?;
         let f = |i: usize| f64::from_le_bytes(head[i..i + 8].try_into().expect("8 bytes"));
         let (t, h) = (f(1), f(9));
         let n = u32::from_le_bytes(head[17..21].try_into().expect("4 bytes")) as usize;
@@ -503,6 +625,7 @@ pub fn serve(fmu: &Path, instance: &str) -> Result<(), String> {
             Ok(()) => (OK, if gets { n } else { 0 }),
             Err(e) => (status_of(e), 0),
         };
+        let status = status | if defer { DEFER } else { 0 };
         let values = if r.is_ok() { &got[..] } else { &[][..] };
         send(status, count, values, &said, &mut out).map_err(|e| e.to_string())?;
     }

@@ -4,7 +4,8 @@
 //! exit(3) or hang at t = 0.5 s (TestGain's failMode 4, 5, 6, 3): the run
 //! reports the component, the call and the time, keeps its results to 0.5 s,
 //! and leaves no child behind; unharmed, the isolated run gives the
-//! in-process run's results byte for byte. One test: the children of this
+//! in-process run's results byte for byte, and a set refused by the FMU is
+//! named with its call and time as in-process. One test: the children of this
 //! process are counted, so nothing else may run beside it.
 
 mod common;
@@ -71,6 +72,24 @@ fn isolated_instances_survive_crashes_and_change_no_result() {
         std::fs::read(here.join("results.csv")).unwrap(),
         std::fs::read(apart.join("results.csv")).unwrap()
     );
+
+    // A set's failure (its reply is read at the next call that waits) is
+    // named as in-process: chain.ssd with the sine at 1e308, gain2 refuses
+    // its infinite input at t = 0.18 s (see systems.rs).
+    let out = out_dir("refused-set");
+    let mut o = isolated(&out);
+    o.sets
+        .push(Assignment::parse("sine.amplitude=1e308").unwrap());
+    let e = run(&load(&root().join("tests/systems/chain.ssd")).unwrap(), &o)
+        .error
+        .expect("gain2 refuses an infinite input");
+    assert_eq!(
+        (e.component.as_deref(), e.call.as_deref(), e.time),
+        (Some("gain2"), Some("fmi2SetReal"), Some(0.18)),
+        "{e}"
+    );
+    assert!(e.message.contains("not finite"), "{e}");
+    assert_eq!(children(), Vec::<String>::new(), "after a refused set");
 
     for (mode, says) in [
         (4, "was killed by signal 11 (SIGSEGV: a segmentation fault)"),
