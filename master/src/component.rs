@@ -236,7 +236,6 @@ impl Component {
     /// isolated.
     fn forward(
         &mut self,
-        call: &'static str,
         op: Op,
         t: f64,
         h: f64,
@@ -246,7 +245,6 @@ impl Component {
         let Inner::Isolated(host) = &mut self.inst else {
             return None;
         };
-        debug_assert_eq!(call, op.function());
         let r = host.call(op, t, h, vrs, values);
         Some(r.map_err(|f| self.isolated_failed(f)))
     }
@@ -414,14 +412,7 @@ impl Component {
             return Ok(());
         }
         let p = [tolerance.unwrap_or(f64::NAN), stop];
-        if let Some(r) = self.forward(
-            "fmi2SetupExperiment",
-            Op::Setup,
-            t0,
-            0.0,
-            &[],
-            Values::Real(&p),
-        ) {
+        if let Some(r) = self.forward(Op::Setup, t0, 0.0, &[], Values::Real(&p)) {
             return r;
         }
         self.call("fmi2SetupExperiment", t0, |i| {
@@ -437,7 +428,7 @@ impl Component {
                 .exchange(t0, 0.0)
                 .map_err(|e| self.device_failed("start of the run (step 0)", t0, e));
         }
-        self.bare("fmi2EnterInitializationMode", Op::EnterInit, t0, |i| {
+        self.bare(Op::EnterInit, t0, |i| {
             Common::enter_initialization_mode(i).map(drop)
         })
     }
@@ -446,15 +437,14 @@ impl Component {
     /// instance as `op`, else `f` on the instance.
     fn bare(
         &mut self,
-        call: &'static str,
         op: Op,
         t: f64,
         f: impl FnOnce(&mut InstanceCS) -> Result<(), Fmi2Error>,
     ) -> Result<(), MasterError> {
-        if let Some(r) = self.forward(call, op, t, 0.0, &[], Values::None) {
+        if let Some(r) = self.forward(op, t, 0.0, &[], Values::None) {
             return r;
         }
-        self.call(call, t, f)
+        self.call(op.function(), t, f)
     }
 
     /// `fmi2ExitInitializationMode` (nothing for a device).
@@ -462,7 +452,7 @@ impl Component {
         if matches!(self.inst, Inner::Device(_)) {
             return Ok(());
         }
-        self.bare("fmi2ExitInitializationMode", Op::ExitInit, t0, |i| {
+        self.bare(Op::ExitInit, t0, |i| {
             Common::exit_initialization_mode(i).map(drop)
         })
     }
@@ -554,14 +544,7 @@ impl Component {
             }
             VarType::String => {
                 let s = std::ffi::CString::new(text).map_err(|_| bad("a string without NUL"))?;
-                if let Some(r) = self.forward(
-                    "fmi2SetString",
-                    Op::SetString,
-                    t,
-                    0.0,
-                    &vr,
-                    Values::Str(&[text]),
-                ) {
+                if let Some(r) = self.forward(Op::SetString, t, 0.0, &vr, Values::Str(&[text])) {
                     return r;
                 }
                 self.call("fmi2SetString", t, |i| i.set_string(&vr, &[s]))
@@ -578,14 +561,7 @@ impl Component {
                 .set(vrs, values)
                 .map_err(|e| self.device_failed("set inputs", t, e));
         }
-        if let Some(r) = self.forward(
-            "fmi2SetReal",
-            Op::SetReal,
-            t,
-            0.0,
-            vrs,
-            Values::Real(values),
-        ) {
+        if let Some(r) = self.forward(Op::SetReal, t, 0.0, vrs, Values::Real(values)) {
             return r;
         }
         if !self.plain {
@@ -605,7 +581,7 @@ impl Component {
                 .get(vrs, out)
                 .map_err(|e| self.device_failed("get outputs", t, e));
         }
-        if let Some(r) = self.forward("fmi2GetReal", Op::GetReal, t, 0.0, vrs, Values::None) {
+        if let Some(r) = self.forward(Op::GetReal, t, 0.0, vrs, Values::None) {
             if let Inner::Isolated(h) = &self.inst
                 && r.is_ok()
             {
@@ -630,7 +606,7 @@ impl Component {
                 .exchange(t, h)
                 .map_err(|e| self.device_failed("step", t, e));
         }
-        if let Some(r) = self.forward("fmi2DoStep", Op::DoStep, t, h, &[], Values::None) {
+        if let Some(r) = self.forward(Op::DoStep, t, h, &[], Values::None) {
             return r;
         }
         if !self.plain {
@@ -656,12 +632,12 @@ impl Component {
                 let mut v = std::mem::take(&mut self.ints);
                 v.clear();
                 v.extend(values.iter().map(|x| to_fmi_int(ty, *x)));
-                let (call, op) = if ty == VarType::Integer {
-                    ("fmi2SetInteger", Op::SetInteger)
+                let op = if ty == VarType::Integer {
+                    Op::SetInteger
                 } else {
-                    ("fmi2SetBoolean", Op::SetBoolean)
+                    Op::SetBoolean
                 };
-                if let Some(r) = self.forward(call, op, t, 0.0, vrs, Values::Int(&v)) {
+                if let Some(r) = self.forward(op, t, 0.0, vrs, Values::Int(&v)) {
                     self.ints = v;
                     return r;
                 }
@@ -694,12 +670,12 @@ impl Component {
                 let mut v = std::mem::take(&mut self.ints);
                 v.clear();
                 v.resize(vrs.len(), 0);
-                let (call, op) = if ty == VarType::Integer {
-                    ("fmi2GetInteger", Op::GetInteger)
+                let op = if ty == VarType::Integer {
+                    Op::GetInteger
                 } else {
-                    ("fmi2GetBoolean", Op::GetBoolean)
+                    Op::GetBoolean
                 };
-                if let Some(r) = self.forward(call, op, t, 0.0, vrs, Values::None) {
+                if let Some(r) = self.forward(op, t, 0.0, vrs, Values::None) {
                     if let Inner::Isolated(h) = &self.inst
                         && r.is_ok()
                     {
@@ -735,9 +711,7 @@ impl Component {
             d.end(t);
             return Ok(());
         }
-        self.bare("fmi2Terminate", Op::Terminate, t, |i| {
-            Common::terminate(i).map(drop)
-        })
+        self.bare(Op::Terminate, t, |i| Common::terminate(i).map(drop))
     }
 }
 
